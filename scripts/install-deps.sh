@@ -5,7 +5,7 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake pkg-config git
-  libeigen3-dev
+  libeigen3-dev libabsl-dev zlib1g-dev
   libprotobuf-dev protobuf-compiler
   libgrpc++-dev protobuf-compiler-grpc
   libceres-dev libtbb-dev libspdlog-dev libfmt-dev

@@ -1,1 +1,4 @@
-# Sources of this area are listed here.
+find_package(ZLIB REQUIRED)
+aura_library(aura_asset
+  SOURCES asset_file.cc
+  DEPS aura_proto absl::status absl::statusor absl::strings ZLIB::ZLIB)

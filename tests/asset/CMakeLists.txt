@@ -1,1 +1,1 @@
-# Tests of this area are listed here.
+aura_test(asset_test SOURCES asset_file_test.cc DEPS aura_asset)
