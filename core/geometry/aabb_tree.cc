@@ -1,0 +1,68 @@
+#include "core/geometry/aabb_tree.h"
+
+#include <algorithm>
+#include <cassert>
+
+namespace aura {
+
+AabbTree::AabbTree(const std::vector<Eigen::AlignedBox3d>& boxes) : item_boxes_(boxes) {
+  const int n = static_cast<int>(boxes.size());
+  if (n == 0) return;
+  items_.resize(static_cast<std::size_t>(n));
+  std::vector<Eigen::Vector3d> centers(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    items_[i] = i;
+    centers[i] = boxes[i].center();
+  }
+  nodes_.reserve(static_cast<std::size_t>(2 * (n / kLeafSize + 1)));
+  BuildRange(0, n, centers);
+}
+
+// Builds the subtree over items_[begin, end) in preorder and returns its node index. The
+// split is at the median along the longest axis of the item centres, which bounds the depth
+// (what makes the fixed traversal stacks safe) whatever the item distribution.
+int AabbTree::BuildRange(int begin, int end, const std::vector<Eigen::Vector3d>& centers) {
+  const int index = static_cast<int>(nodes_.size());
+  nodes_.emplace_back();
+  Eigen::AlignedBox3d box, center_box;
+  for (int i = begin; i < end; ++i) {
+    box.extend(item_boxes_[items_[i]]);
+    center_box.extend(centers[items_[i]]);
+  }
+  nodes_[index].box = box;
+  if (end - begin <= kLeafSize) {
+    nodes_[index].begin = begin;
+    nodes_[index].count = end - begin;
+    return index;
+  }
+  int axis = 0;
+  center_box.sizes().maxCoeff(&axis);
+  const int mid = begin + (end - begin) / 2;
+  std::nth_element(items_.begin() + begin, items_.begin() + mid, items_.begin() + end,
+                   [&](int a, int b) { return centers[a][axis] < centers[b][axis]; });
+  const int left = BuildRange(begin, mid, centers);
+  const int right = BuildRange(mid, end, centers);
+  nodes_[index].left = left;
+  nodes_[index].right = right;
+  return index;
+}
+
+void AabbTree::Refit(const std::vector<Eigen::AlignedBox3d>& boxes) {
+  assert(boxes.size() == item_boxes_.size() && "AabbTree::Refit: item count changed");
+  item_boxes_ = boxes;
+  // Children follow their parent in preorder, so a reverse sweep sees children first.
+  for (int n = static_cast<int>(nodes_.size()) - 1; n >= 0; --n) {
+    Node& node = nodes_[n];
+    node.box.setEmpty();
+    if (node.is_leaf()) {
+      for (int i = node.begin; i < node.begin + node.count; ++i) {
+        node.box.extend(item_boxes_[items_[i]]);
+      }
+    } else {
+      node.box.extend(nodes_[node.left].box);
+      node.box.extend(nodes_[node.right].box);
+    }
+  }
+}
+
+}  // namespace aura

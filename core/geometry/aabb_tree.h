@@ -1,0 +1,74 @@
+// A bounding-volume hierarchy over axis-aligned boxes: the broad phase shared by the triangle
+// tree (closest point, winding number) and the self-intersection finder. It knows boxes and
+// item indices only; what an item is belongs to the caller.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <vector>
+
+namespace aura {
+
+class AabbTree {
+ public:
+  // Leaves hold up to kLeafSize items. Median splits keep the depth below
+  // log2(#items) + 2, so a traversal stack of kMaxStack nodes cannot overflow for any item
+  // count that fits in an int.
+  static constexpr int kLeafSize = 4;
+  static constexpr int kMaxStack = 96;
+
+  struct Node {
+    Eigen::AlignedBox3d box;
+    // Internal node: indices of the two children.
+    int left = -1, right = -1;
+    // Leaf: items()[begin, begin + count). count == 0 marks an internal node.
+    int begin = 0, count = 0;
+    bool is_leaf() const { return count > 0; }
+  };
+
+  AabbTree() = default;
+  // boxes[i] bounds item i (any frame; metres in this engine). Empty input gives an empty tree.
+  explicit AabbTree(const std::vector<Eigen::AlignedBox3d>& boxes);
+
+  // Recomputes every node box from new item boxes (same count and item order as at build),
+  // keeping the topology. Cheap (linear), but the tree degrades if items move far.
+  void Refit(const std::vector<Eigen::AlignedBox3d>& boxes);
+
+  bool empty() const { return nodes_.empty(); }
+  // nodes()[0] is the root. Children always have larger indices than their parent.
+  const std::vector<Node>& nodes() const { return nodes_; }
+  // Item indices in leaf order.
+  const std::vector<int>& items() const { return items_; }
+
+  // Calls visit(item) for every item whose box overlaps `query` (closed boxes). No
+  // allocation; safe to call concurrently on a const tree.
+  template <typename Visit>
+  void ForEachOverlapping(const Eigen::AlignedBox3d& query, Visit&& visit) const {
+    if (nodes_.empty()) return;
+    int stack[kMaxStack];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+      const Node& node = nodes_[stack[--top]];
+      if (!node.box.intersects(query)) continue;
+      if (node.is_leaf()) {
+        for (int i = node.begin; i < node.begin + node.count; ++i) {
+          if (item_boxes_[items_[i]].intersects(query)) visit(items_[i]);
+        }
+      } else {
+        stack[top++] = node.left;
+        stack[top++] = node.right;
+      }
+    }
+  }
+
+  const Eigen::AlignedBox3d& item_box(int item) const { return item_boxes_[item]; }
+
+ private:
+  int BuildRange(int begin, int end, const std::vector<Eigen::Vector3d>& centers);
+
+  std::vector<Node> nodes_;
+  std::vector<int> items_;
+  std::vector<Eigen::AlignedBox3d> item_boxes_;
+};
+
+}  // namespace aura

@@ -1,0 +1,81 @@
+// Distance, inside/outside and winding-number queries against a triangle mesh, accelerated by
+// an AABB tree: signed distances for the offset surface (paper section 4), and point
+// location against the skin.
+#pragma once
+
+#include <Eigen/Core>
+#include <limits>
+#include <vector>
+
+#include "core/common/types.h"
+#include "core/geometry/aabb_tree.h"
+
+namespace aura {
+
+struct ClosestPointResult {
+  double distance = 0.0;     // |p - point|, metres
+  Eigen::Vector3d point;     // closest point on the mesh, same frame as the query
+  int face = -1;             // face containing it (one of them, on a shared edge or vertex)
+  Eigen::Vector3d barycentric;  // point = sum_k barycentric[k] * V.row(F(face, k))
+};
+
+// Model in the Pinocchio sense: built once from a mesh (copied), then only read, so any
+// number of threads may query one tree concurrently. Queries allocate nothing (they walk the
+// tree with a fixed-size stack). Refit is the one mutation and must not overlap queries.
+class TriangleTree {
+ public:
+  static constexpr double kNoBound = std::numeric_limits<double>::infinity();
+
+  // mesh: #V x 3 metres (any frame; queries use the same frame), #F x 3 faces. Needs at
+  // least one face. SignedDistance additionally needs a closed, consistently and outward
+  // oriented 2-manifold (AnalyzeTopology(mesh).closed_manifold() and EnclosedVolume > 0).
+  explicit TriangleTree(const TriMesh& mesh);
+
+  // Exact closest point on the mesh surface to p (ties broken arbitrarily). upper_bound
+  // (metres) is an optional distance known to be >= the true one, e.g. |p - q| for a surface
+  // point q found by a neighbouring query; it only prunes the search (coherent grid queries
+  // get much faster) and never changes the answer. Must not be below the true distance.
+  ClosestPointResult ClosestPoint(const Eigen::Vector3d& p,
+                                  double upper_bound = kNoBound) const;
+
+  // Distance to the surface, negative inside. The sign is that of dot(p - closest,
+  // pseudo-normal of the closest feature), with angle-weighted vertex normals, edge normals
+  // the sum of the two face normals, and face normals (Baerentzen & Aanaes 2005); it is
+  // exact for a closed manifold and costs nothing beyond the closest-point query, unlike the
+  // winding number. Meaningless on open or inconsistently oriented meshes (use
+  // WindingNumber there).
+  double SignedDistance(const Eigen::Vector3d& p, double upper_bound = kNoBound) const;
+  // The same, also returning the closest point (for callers that reuse it as a bound).
+  double SignedDistance(const Eigen::Vector3d& p, double upper_bound,
+                        ClosestPointResult* closest) const;
+
+  // Generalized winding number (Jacobson et al. 2013): sum over faces of the signed solid
+  // angle they subtend at p, over 4 pi. For a closed outward mesh it is 1 inside, 0 outside
+  // (2 inside a doubly covered region); for open meshes it varies smoothly and
+  // WindingNumber > 0.5 is the robust inside test. Exact sum over all faces: O(#F) per query,
+  // meant for occasional point classification, not for dense grids.
+  double WindingNumber(const Eigen::Vector3d& p) const;
+
+  // Moves the vertices (same count, same faces) and updates every box and pseudo-normal
+  // without rebuilding the tree topology; allocation-free. Query speed degrades if the mesh
+  // deforms far from the shape the tree was built on; rebuild then.
+  void Refit(const Vertices& V);
+
+  const TriMesh& mesh() const { return mesh_; }
+
+ private:
+  // Returns the closest feature: 0-2 a vertex (corner index), 3-5 the edge starting at corner
+  // (feature - 3), 6 the face interior.
+  int Closest(const Eigen::Vector3d& p, double upper_bound, ClosestPointResult* out) const;
+  void UpdateGeometry();
+
+  TriMesh mesh_;
+  AabbTree tree_;
+  std::vector<Eigen::AlignedBox3d> boxes_;
+  // Face f's neighbour across edge (F(f,k), F(f,k+1)), or -1 on a boundary.
+  std::vector<int> edge_neighbor_;
+  std::vector<Eigen::Vector3d> face_normals_;   // unit, outward for outward meshes
+  std::vector<Eigen::Vector3d> vertex_normals_;  // angle-weighted, not normalized
+};
+
+}  // namespace aura
