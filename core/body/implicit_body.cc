@@ -1,0 +1,299 @@
+#include "core/body/implicit_body.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Geometry>
+
+#include "core/body/proportions.h"
+#include "core/body/sdf_primitives.h"
+
+namespace aura {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using Prim = ImplicitBody::Primitive;
+
+// Beyond this distance from a part's bounding sphere the part is not evaluated. Larger than
+// every blend radius plus the 3 cm band in which Value() is exact.
+constexpr double kCullBand = 0.08;
+
+Prim Cone(int joint, const Vec3& a, const Vec3& b, double ra, double rb, double blend, double edge) {
+  Prim p{.kind = Prim::kRoundCone, .joint = joint, .a = a, .b = b, .ra = ra, .rb = rb};
+  p.blend = blend;
+  p.edge = edge;
+  return p;
+}
+Prim Ellipsoid(int joint, const Vec3& c, const Vec3& r, double blend, double edge,
+               const Eigen::Matrix3d& axes = Eigen::Matrix3d::Identity()) {
+  Prim p{.kind = Prim::kEllipsoid, .joint = joint, .a = c, .b = c};
+  p.axes = axes;
+  p.r = r;
+  p.blend = blend;
+  p.edge = edge;
+  return p;
+}
+Prim Box(int joint, const Vec3& c, const Eigen::Matrix3d& axes, const Vec3& half, double round,
+         double blend, double edge) {
+  Prim p{.kind = Prim::kRoundBox, .joint = joint, .a = c, .b = c, .ra = round};
+  p.axes = axes;
+  p.r = half;
+  p.blend = blend;
+  p.edge = edge;
+  return p;
+}
+
+}  // namespace
+
+double Prim::Value(const Vec3& p) const {
+  switch (kind) {
+    case kRoundCone: return sdf::RoundCone(p, a, b, ra, rb);
+    case kEllipsoid: return sdf::Ellipsoid(p, a, axes, r);
+    case kRoundBox: return sdf::RoundBox(p, a, axes, r, ra);
+  }
+  return 0;
+}
+
+double Prim::BoundRadius() const {
+  if (kind == kRoundCone) return 0.5 * (b - a).norm() + std::max(ra, rb);
+  return kind == kEllipsoid ? r.maxCoeff() : r.norm();
+}
+
+void ImplicitBody::Part::Seal() {
+  centre.setZero();
+  for (const Prim& q : prims) centre += 0.5 * (q.a + q.b);
+  centre /= static_cast<double>(prims.size());
+  radius = 0;
+  for (const Prim& q : prims)
+    radius = std::max(radius, (0.5 * (q.a + q.b) - centre).norm() + q.BoundRadius());
+}
+
+double ImplicitBody::Part::Value(const Vec3& p) const {
+  const double lower = (p - centre).norm() - radius;
+  if (lower > kCullBand) return lower;
+  double v = prims[0].Value(p);
+  for (size_t i = 1; i < prims.size(); ++i) v = sdf::SmoothMin(v, prims[i].Value(p), prims[i].blend);
+  return v;
+}
+
+double ImplicitBody::Hand::Value(const Vec3& p) const {
+  const double lower = (p - bound.centre).norm() - bound.radius;
+  if (lower > kCullBand) return lower;
+  const double palm_value = palm.Value(p);
+  double v = palm_value;
+  for (int i = 0; i < 5; ++i) v = std::min(v, sdf::SmoothMin(palm_value, fingers[i].Value(p), web[i]));
+  return v;
+}
+
+ImplicitBody::ImplicitBody(const Skeleton& sk, const BodyShape& shape, const BodyGirth& g,
+                           double U, double sole_y) {
+  auto P = [&](int j) -> Vec3 { return sk.rest_positions.row(j).transpose(); };
+  const double f = shape.female;
+  auto mix = [&](double male, double female) { return male + f * (female - male); };
+  const double tg = g.torso, lg = g.limbs, eg = g.extremities;
+  const double sw = shape.shoulder_width, hw = shape.hip_width;
+  const double e_trunk = 1.0, e_limb = 0.8, e_face = 0.5, e_foot = 0.45;
+
+  // Trunk, from the pelvis up, then neck and head.
+  std::vector<Prim>& c = core_.prims;
+  const double kt = 0.035 * U;
+  c.push_back(Ellipsoid(kPelvis, P(kPelvis) + Vec3(0, -0.012 * U, -0.002 * U),
+                        U * Vec3(mix(0.085, 0.094) * hw * tg, 0.060, mix(0.060, 0.066) * tg),
+                        0, e_trunk));
+  c.push_back(Ellipsoid(kSpine1, P(kSpine1) + Vec3(0, 0.01 * U, 0.004 * U),
+                        U * Vec3(mix(0.078, 0.068) * tg, 0.052, mix(0.056, 0.052) * tg), kt, e_trunk));
+  c.push_back(Ellipsoid(kSpine2, P(kSpine2) + Vec3(0, 0, 0.008 * U * tg * tg),
+                        U * Vec3(mix(0.082, 0.072) * tg, 0.056, mix(0.058, 0.052) * tg * tg), kt, e_trunk));
+  c.push_back(Ellipsoid(kSpine3, P(kSpine3) + Vec3(0, 0.022 * U, 0.002 * U),
+                        U * Vec3(mix(0.090, 0.080) * sw * std::sqrt(tg), 0.074, mix(0.064, 0.058) * std::sqrt(tg)), kt, e_trunk));
+  for (int side = 0; side < 2; ++side) {
+    const double sx = side == 0 ? 1 : -1;
+    // Gluteal mass behind the hip joints; pectoral / breast in front of the chest.
+    const Vec3 hip = P(side == 0 ? kLeftHip : kRightHip);
+    c.push_back(Ellipsoid(kPelvis, Vec3(0.62 * hip.x(), P(kPelvis).y() - 0.034 * U, P(kPelvis).z() - mix(0.032, 0.036) * U * tg),
+                          U * Vec3(0.048 * tg, 0.054, mix(0.042, 0.048) * tg), kt, e_trunk));
+    const double chest_front = P(kSpine3).z() + 0.002 * U + mix(0.064, 0.058) * U * std::sqrt(tg);
+    const Vec3 breast_r = U * Vec3(mix(0.040, 0.037), mix(0.032, 0.036), mix(0.016, 0.034)) * std::sqrt(tg);
+    c.push_back(Ellipsoid(kSpine3, Vec3(sx * mix(0.050, 0.048) * U * sw, P(kSpine3).y() + mix(0.030, 0.012) * U,
+                                        chest_front - mix(0.012, 0.018) * U),
+                          breast_r, 0.02 * U, e_trunk * 0.8));
+    // Shoulder girdle: collar to shoulder (trapezius and deltoid).
+    const int collar = side == 0 ? kLeftCollar : kRightCollar;
+    const int shoulder = side == 0 ? kLeftShoulder : kRightShoulder;
+    const Vec3 collar_root(sx * 0.012 * U, P(collar).y() - 0.006 * U, P(collar).z());
+    c.push_back(Cone(collar, collar_root, P(shoulder), 0.034 * U * std::sqrt(tg), mix(0.033, 0.029) * U * lg, kt, e_trunk));
+  }
+  const Vec3 neck_base = P(kNeck) - Vec3(0, 0.03 * U, 0);
+  c.push_back(Cone(kNeck, neck_base, P(kHead), mix(0.035, 0.031) * U * tg, mix(0.031, 0.027) * U * eg,
+                   0.025 * U, e_limb));
+  const Vec3 head = P(kHead);
+  const double head_r = mix(1.0, 0.96) * U;
+  c.push_back(Ellipsoid(kHead, head + Vec3(0, 0.040 * U, 0.010 * U), Vec3(0.043 * head_r, 0.065 * U, 0.053 * head_r),
+                        0.02 * U, e_face));
+  c.push_back(Ellipsoid(kHead, head + Vec3(0, 0.004 * U, 0.024 * U), Vec3(0.034 * head_r, 0.032 * U, 0.038 * head_r),
+                        0.025 * U, e_face));
+  c.push_back(Ellipsoid(kHead, head + Vec3(0, 0.030 * U, 0.062 * head_r), U * Vec3(0.008, 0.014, 0.012),
+                        0.008 * U, e_face * 0.8));
+  core_.Seal();
+  hip_blend_ = 0.03 * U;
+  sole_y_ = sole_y;
+  shoulder_blend_ = 0.03 * U;
+  wrist_blend_ = 0.012 * U;
+
+  for (int side = 0; side < 2; ++side) {
+    const bool left = side == 0;
+    const int o = left ? 0 : 1;  // left/right joint enums alternate for limbs
+    // Leg: thigh, shin (+ calf), heel, foot, toes.
+    Part& leg = legs_[side];
+    const Vec3 hip = P(kLeftHip + o), knee = P(kLeftKnee + o), ankle = P(kLeftAnkle + o), ball = P(kLeftFoot + o);
+    leg.prims.push_back(Cone(kLeftHip + o, hip + Vec3(0, 0.02 * U, 0), knee, mix(0.052, 0.056) * U * lg, 0.031 * U * lg, 0, e_limb));
+    leg.prims.push_back(Cone(kLeftKnee + o, knee, ankle, 0.031 * U * lg, 0.0175 * U * eg, 0.02 * U, e_limb));
+    leg.prims.push_back(Ellipsoid(kLeftKnee + o, knee + 0.3 * (ankle - knee) + Vec3(0, 0, -0.011 * U),
+                                  U * Vec3(0.027 * lg, 0.07, 0.027 * lg), 0.02 * U, e_limb));
+    Eigen::Matrix3d foot_axes;
+    Vec3 fwd = ball - ankle;
+    fwd.y() = 0;
+    fwd.normalize();
+    const Vec3 up(0, 1, 0);
+    foot_axes.row(0) = up.cross(fwd).transpose();
+    foot_axes.row(1) = up.transpose();
+    foot_axes.row(2) = fwd.transpose();
+    const Vec3 heel = ankle + Vec3(0, 0, 0) - 0.028 * U * fwd;
+    const Vec3 heel_low(heel.x(), sole_y + 0.026 * U, heel.z());
+    leg.prims.push_back(Cone(kLeftAnkle + o, ankle, heel_low, 0.019 * U * eg, 0.024 * U * eg, 0.012 * U, e_foot));
+    const double foot_half_h = 0.021 * U * eg;
+    const Vec3 mid_foot = 0.5 * (heel_low + ball);
+    const double foot_len = (ball - heel_low).dot(fwd);
+    leg.prims.push_back(Box(kLeftAnkle + o, Vec3(mid_foot.x(), sole_y + foot_half_h, mid_foot.z()), foot_axes,
+                            Vec3(0.027 * U * eg, foot_half_h, 0.5 * foot_len + 0.012 * U), 0.016 * U, 0.022 * U, e_foot));
+    const double toe_half_h = 0.012 * U * eg;
+    leg.prims.push_back(Box(kLeftFoot + o, Vec3(ball.x(), sole_y + toe_half_h, ball.z()) + 0.018 * U * fwd, foot_axes,
+                            Vec3(0.026 * U * eg, toe_half_h, 0.030 * U), 0.0105 * U, 0.012 * U, e_foot));
+    leg.Seal();
+
+    // Arm: upper arm and forearm.
+    Part& arm = arms_[side];
+    const Vec3 shoulder = P(kLeftShoulder + o), elbow = P(kLeftElbow + o), wrist = P(kLeftWrist + o);
+    arm.prims.push_back(Cone(kLeftShoulder + o, shoulder, elbow, mix(0.029, 0.026) * U * lg, mix(0.020, 0.018) * U * lg, 0, e_limb));
+    arm.prims.push_back(Cone(kLeftElbow + o, elbow, wrist, mix(0.021, 0.019) * U * lg, mix(0.0145, 0.013) * U * eg, 0.015 * U, e_limb));
+    arm.Seal();
+
+    // Hand: palm box plus five finger chains, each blended only with the palm.
+    Hand& hand = hands_[side];
+    const HandFrame hf = HandFrameOf(sk, left);
+    const double hl = hf.length;
+    Eigen::Matrix3d hand_axes;
+    hand_axes.row(0) = hf.u.transpose();
+    hand_axes.row(1) = hf.s.transpose();
+    hand_axes.row(2) = hf.n.transpose();
+    const int hj = left ? 0 : kRightIndex1 - kLeftIndex1;
+    const double e_palm = 0.35, e_finger = 0.25;
+    const Vec3 palm_c = wrist + hl * (0.235 * hf.u - 0.035 * hf.s);
+    hand.palm.prims.push_back(Box(kLeftWrist + o, palm_c, hand_axes, hl * Vec3(0.235, 0.205, mix(0.072, 0.066) * eg), 0.05 * hl,
+                                  0, e_palm));
+    hand.palm.Seal();
+    const double finger_scale[5] = {1.0, 1.03, 0.86, 0.96, 1.22};
+    for (int i = 0; i < 5; ++i) {
+      const int j1 = kLeftIndex1 + hj + 3 * i;
+      const double rs = finger_scale[i] * mix(1.0, 0.92) * hl * eg;
+      const Vec3 tip = FingertipCentre(sk, j1 + 2);
+      Part& fp = hand.fingers[i];
+      const double r1 = 0.044 * rs, r2 = 0.040 * rs, r3 = 0.036 * rs, r4 = 0.032 * rs;
+      const Vec3 start = i == 4 ? P(j1) : P(j1) - 0.04 * hl * hf.u;
+      fp.prims.push_back(Cone(j1, start, P(j1 + 1), i == 4 ? 0.07 * rs : r1, r2, 0, e_finger));
+      fp.prims.push_back(Cone(j1 + 1, P(j1 + 1), P(j1 + 2), r2, r3, 0, e_finger));
+      fp.prims.push_back(Cone(j1 + 2, P(j1 + 2), tip, r3, r4, 0, e_finger));
+      fp.Seal();
+      hand.web[i] = (i == 4 ? 0.06 : 0.035) * hl;
+    }
+    hand.bound.prims = hand.palm.prims;
+    for (const Part& fp : hand.fingers) hand.bound.prims.insert(hand.bound.prims.end(), fp.prims.begin(), fp.prims.end());
+    hand.bound.Seal();
+  }
+
+  // Flat list for per-joint queries, and the bounding box.
+  box_min_ = Vec3::Constant(std::numeric_limits<double>::infinity());
+  box_max_ = -box_min_;
+  auto add = [&](const Part& part) {
+    for (const Prim& q : part.prims) {
+      all_.push_back(&q);
+      const double r = q.BoundRadius();
+      for (const Vec3& e : {q.a, q.b}) {
+        const double rr = q.kind == Prim::kRoundCone ? std::max(q.ra, q.rb) : r;
+        box_min_ = box_min_.cwiseMin(e - Vec3::Constant(rr));
+        box_max_ = box_max_.cwiseMax(e + Vec3::Constant(rr));
+      }
+    }
+  };
+  add(core_);
+  for (int s = 0; s < 2; ++s) {
+    add(legs_[s]);
+    add(arms_[s]);
+    add(hands_[s].palm);
+    for (const Part& fp : hands_[s].fingers) add(fp);
+  }
+  box_min_ -= Vec3::Constant(0.02);
+  box_max_ += Vec3::Constant(0.02);
+}
+
+double ImplicitBody::Value(const Vec3& p) const {
+  double v = core_.Value(p);
+  for (int s = 0; s < 2; ++s) {
+    // The foot blends must not bulge through the floor: cut at the sole with a 4 mm round.
+    const double leg = -sdf::SmoothMin(-legs_[s].Value(p), p.y() - sole_y_, 0.004);
+    v = sdf::SmoothMin(v, leg, hip_blend_);
+  }
+  for (int s = 0; s < 2; ++s) {
+    const double arm = sdf::SmoothMin(arms_[s].Value(p), hands_[s].Value(p), wrist_blend_);
+    v = sdf::SmoothMin(v, arm, shoulder_blend_);
+  }
+  return v;
+}
+
+Eigen::Vector3d ImplicitBody::Gradient(const Vec3& p) const {
+  constexpr double h = 1e-4;
+  Vec3 g;
+  for (int i = 0; i < 3; ++i) {
+    Vec3 d = Vec3::Zero();
+    d[i] = h;
+    g[i] = (Value(p + d) - Value(p - d)) / (2 * h);
+  }
+  return g;
+}
+
+Eigen::Vector3d ImplicitBody::Project(const Vec3& p) const {
+  Vec3 x = p;
+  for (int it = 0; it < 8; ++it) {
+    const double v = Value(x);
+    if (std::abs(v) < 1e-7) break;
+    const Vec3 g = Gradient(x);
+    const double g2 = std::max(g.squaredNorm(), 1e-6);
+    Vec3 step = v * g / g2;
+    const double len = step.norm();
+    if (len > 0.01) step *= 0.01 / len;  // stay on the nearby sheet
+    x -= step;
+  }
+  return x;
+}
+
+double ImplicitBody::RelativeEdgeLength(const Vec3& p) const {
+  double best = std::numeric_limits<double>::infinity();
+  thread_local std::vector<double> d;
+  d.resize(all_.size());
+  for (size_t i = 0; i < all_.size(); ++i) best = std::min(best, d[i] = all_[i]->Value(p));
+  double wsum = 0, esum = 0;
+  for (size_t i = 0; i < all_.size(); ++i) {
+    const double w = std::exp(-(d[i] - best) / 0.01);
+    wsum += w;
+    esum += w * all_[i]->edge;
+  }
+  return esum / wsum;
+}
+
+void ImplicitBody::JointDistances(const Vec3& p, std::array<double, kNumJoints>* d) const {
+  d->fill(std::numeric_limits<double>::infinity());
+  for (const Prim* q : all_) (*d)[q->joint] = std::min((*d)[q->joint], q->Value(p));
+}
+
+}  // namespace aura
