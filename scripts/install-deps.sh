@@ -11,7 +11,8 @@ PACKAGES=(
   libceres-dev libtbb-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libtinygltf-dev nlohmann-json3-dev libcli11-dev
-  tetgen
+  tetgen libpng-dev
+  assimp-testmodels
 )
 
 missing=()

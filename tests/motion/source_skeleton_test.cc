@@ -1,0 +1,71 @@
+#include "core/motion/source_skeleton.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/motion/test_skeletons.h"
+
+namespace aura {
+namespace {
+
+BvhClip CanonicalClip() {
+  return testing::CanonicalBvh(testing::TestSkeleton(false), {Pose()}, 100.0);
+}
+
+TEST(SourceJointMap, ParsesMapFilesWithComments) {
+  absl::StatusOr<SourceJointMap> map = ParseSourceJointMap(
+      "# my rig\n\nBip_Pelvis pelvis  # the root\r\nBip_L_Thigh\tleft_hip\n", "rig.map");
+  ASSERT_TRUE(map.ok()) << map.status();
+  ASSERT_EQ(map->entries.size(), 2u);
+  EXPECT_EQ(map->entries[1].first, "Bip_L_Thigh");
+  EXPECT_EQ(map->entries[1].second, kLeftHip);
+  absl::StatusOr<SourceJointMap> bad = ParseSourceJointMap("a pelvis\nb left_thumb9\n", "rig.map");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("rig.map:2:"), std::string::npos) << bad.status();
+}
+
+TEST(SourceJointMap, MapsEveryJointOfACanonicalClip) {
+  absl::StatusOr<SourceJointMap> map = ParseSourceJointMap(testing::IdentityMapText(), "id");
+  ASSERT_TRUE(map.ok());
+  const BvhClip clip = CanonicalClip();
+  absl::StatusOr<SourceSkeleton> source = MapSourceSkeleton(clip, *map);
+  ASSERT_TRUE(source.ok()) << source.status();
+  EXPECT_EQ(source->num_mapped, kNumJoints);
+  EXPECT_TRUE(source->unused_source_joints.empty());
+  for (int j = 0; j < kNumJoints; ++j) {
+    EXPECT_EQ(clip.joints[source->source_joint[j]].name, kJointNames[j]);
+  }
+  // The built-in maps do not fit canonical names.
+  EXPECT_FALSE(AutoMapSourceSkeleton(clip).ok());
+}
+
+TEST(SourceJointMap, RejectsMissingRequiredAndContradictoryMaps) {
+  const BvhClip clip = CanonicalClip();
+  SourceJointMap map{"partial", {{"pelvis", kPelvis}, {"head", kHead}}};
+  absl::StatusOr<SourceSkeleton> partial = MapSourceSkeleton(clip, map);
+  ASSERT_FALSE(partial.ok());
+  EXPECT_NE(partial.status().message().find("left_hip"), std::string::npos);
+  // Swapping knee and ankle contradicts the hierarchy.
+  absl::StatusOr<SourceJointMap> swapped = ParseSourceJointMap(testing::IdentityMapText(), "x");
+  for (auto& [name, joint] : swapped->entries) {
+    if (joint == kLeftKnee)
+      joint = kLeftAnkle;
+    else if (joint == kLeftAnkle)
+      joint = kLeftKnee;
+  }
+  EXPECT_FALSE(MapSourceSkeleton(clip, *swapped).ok());
+}
+
+TEST(SourceJointMap, NamespacePrefixesAreIgnoredAndStatureMeasured) {
+  BvhClip clip = CanonicalClip();
+  for (BvhJoint& j : clip.joints) j.name = "rig:" + j.name;
+  absl::StatusOr<SourceSkeleton> source =
+      MapSourceSkeleton(clip, *ParseSourceJointMap(testing::IdentityMapText(), "id"));
+  ASSERT_TRUE(source.ok()) << source.status();
+  EXPECT_EQ(source->num_mapped, kNumJoints);
+  // The head's End Site points up 0.12 m above the head joint (1.55 m); the foot End Sites
+  // (0.05 m up from the toes) are not the lowest point: the toes at 0 are.
+  EXPECT_NEAR(SourceRestStature(clip, *source), 100 * (1.55 + 0.12), 1e-9);
+}
+
+}  // namespace
+}  // namespace aura
