@@ -102,8 +102,18 @@ const SourceJointMap& MocapBvhJointMap() {
   return map;
 }
 
+// Aura's own output (canonical_clip.h): the SMPL-H names themselves.
+const SourceJointMap& CanonicalBvhJointMap() {
+  static const SourceJointMap map = [] {
+    SourceJointMap m{"canonical", {}};
+    for (int j = 0; j < kNumJoints; ++j) m.entries.push_back({std::string(kJointNames[j]), j});
+    return m;
+  }();
+  return map;
+}
+
 std::vector<const SourceJointMap*> BuiltInBvhJointMaps() {
-  return {&CmuBvhJointMap(), &PoserBvhJointMap(), &MocapBvhJointMap()};
+  return {&CmuBvhJointMap(), &PoserBvhJointMap(), &MocapBvhJointMap(), &CanonicalBvhJointMap()};
 }
 
 absl::StatusOr<SourceJointMap> ParseSourceJointMap(std::string_view text, std::string_view label) {

@@ -34,8 +34,11 @@ TEST(SourceJointMap, MapsEveryJointOfACanonicalClip) {
   for (int j = 0; j < kNumJoints; ++j) {
     EXPECT_EQ(clip.joints[source->source_joint[j]].name, kJointNames[j]);
   }
-  // The built-in maps do not fit canonical names.
-  EXPECT_FALSE(AutoMapSourceSkeleton(clip).ok());
+  // Aura's own output is recognised by the built-in canonical map.
+  absl::StatusOr<SourceSkeleton> detected = AutoMapSourceSkeleton(clip);
+  ASSERT_TRUE(detected.ok()) << detected.status();
+  EXPECT_EQ(detected->map_name, "canonical");
+  EXPECT_EQ(detected->num_mapped, kNumJoints);
 }
 
 TEST(SourceJointMap, RejectsMissingRequiredAndContradictoryMaps) {
