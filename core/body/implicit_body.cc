@@ -61,6 +61,14 @@ double Prim::BoundRadius() const {
 }
 
 void ImplicitBody::Part::Seal() {
+  for (Prim& q : prims) {
+    q.centre = 0.5 * (q.a + q.b);
+    q.bound = q.BoundRadius();
+    // Cones and boxes are exact distances, so the sphere bounds them. The ellipsoid's value
+    // k0 (k0 - 1) / k1 is only a bound on distance; since k1 <= k0 / r_min and
+    // k0 >= |q| / r_max, it is >= (|q| - r_max) r_min / r_max outside the sphere.
+    q.bound_scale = q.kind == Prim::kEllipsoid ? q.r.minCoeff() / q.r.maxCoeff() : 1.0;
+  }
   centre.setZero();
   for (const Prim& q : prims) centre += 0.5 * (q.a + q.b);
   centre /= static_cast<double>(prims.size());
@@ -73,7 +81,11 @@ double ImplicitBody::Part::Value(const Vec3& p) const {
   const double lower = (p - centre).norm() - radius;
   if (lower > kCullBand) return lower;
   double v = prims[0].Value(p);
-  for (size_t i = 1; i < prims.size(); ++i) v = sdf::SmoothMin(v, prims[i].Value(p), prims[i].blend);
+  for (size_t i = 1; i < prims.size(); ++i) {
+    // SmoothMin(v, x, k) is exactly v once x >= v + k: skipping is bit-identical.
+    if (prims[i].LowerBound(p) >= v + prims[i].blend) continue;
+    v = sdf::SmoothMin(v, prims[i].Value(p), prims[i].blend);
+  }
   return v;
 }
 
@@ -102,22 +114,27 @@ ImplicitBody::ImplicitBody(const Skeleton& sk, const BodyShape& shape, const Bod
                         U * Vec3(mix(0.085, 0.094) * hw * tg, 0.060, mix(0.060, 0.066) * tg),
                         0, e_trunk));
   c.push_back(Ellipsoid(kSpine1, P(kSpine1) + Vec3(0, 0.01 * U, 0.004 * U),
-                        U * Vec3(mix(0.078, 0.068) * tg, 0.052, mix(0.056, 0.052) * tg), kt, e_trunk));
-  c.push_back(Ellipsoid(kSpine2, P(kSpine2) + Vec3(0, 0, 0.008 * U * tg * tg),
-                        U * Vec3(mix(0.082, 0.072) * tg, 0.056, mix(0.058, 0.052) * tg * tg), kt, e_trunk));
+                        U * Vec3(mix(0.081, 0.068) * tg, 0.052, mix(0.056, 0.052) * tg), kt, e_trunk));
+  c.push_back(Ellipsoid(kSpine2, P(kSpine2) + Vec3(0, 0, 0.008 * U),
+                        U * Vec3(mix(0.084, 0.072) * tg, 0.056, mix(0.058, 0.052) * tg), kt, e_trunk));
+  // Abdomen in front of the lower spine: nearly flush on an average body, it carries the
+  // extra girth of a heavy one forward and low, where the belly is.
+  const double belly = std::max(0.0, tg - 1);
+  c.push_back(Ellipsoid(kSpine1, P(kSpine1) + Vec3(0, -0.012 * U, (0.016 + 0.07 * belly) * U),
+                        U * Vec3(0.066 * tg, 0.058 + 0.03 * belly, 0.044 * tg), 1.2 * kt, e_trunk));
   c.push_back(Ellipsoid(kSpine3, P(kSpine3) + Vec3(0, 0.022 * U, 0.002 * U),
                         U * Vec3(mix(0.090, 0.080) * sw * std::sqrt(tg), 0.074, mix(0.064, 0.058) * std::sqrt(tg)), kt, e_trunk));
   for (int side = 0; side < 2; ++side) {
     const double sx = side == 0 ? 1 : -1;
     // Gluteal mass behind the hip joints; pectoral / breast in front of the chest.
     const Vec3 hip = P(side == 0 ? kLeftHip : kRightHip);
-    c.push_back(Ellipsoid(kPelvis, Vec3(0.62 * hip.x(), P(kPelvis).y() - 0.034 * U, P(kPelvis).z() - mix(0.032, 0.036) * U * tg),
-                          U * Vec3(0.048 * tg, 0.054, mix(0.042, 0.048) * tg), kt, e_trunk));
+    c.push_back(Ellipsoid(kPelvis, Vec3(0.62 * hip.x(), P(kPelvis).y() - 0.034 * U, P(kPelvis).z() - mix(0.026, 0.032) * U * tg),
+                          U * Vec3(0.048 * tg, 0.054, mix(0.038, 0.046) * tg), kt, e_trunk));
     const double chest_front = P(kSpine3).z() + 0.002 * U + mix(0.064, 0.058) * U * std::sqrt(tg);
-    const Vec3 breast_r = U * Vec3(mix(0.040, 0.037), mix(0.032, 0.036), mix(0.016, 0.034)) * std::sqrt(tg);
-    c.push_back(Ellipsoid(kSpine3, Vec3(sx * mix(0.050, 0.048) * U * sw, P(kSpine3).y() + mix(0.030, 0.012) * U,
-                                        chest_front - mix(0.012, 0.018) * U),
-                          breast_r, 0.02 * U, e_trunk * 0.8));
+    const Vec3 breast_r = U * Vec3(mix(0.046, 0.037), mix(0.036, 0.036), mix(0.013, 0.034)) * std::sqrt(tg);
+    c.push_back(Ellipsoid(kSpine3, Vec3(sx * mix(0.048, 0.048) * U * sw, P(kSpine3).y() + mix(0.030, 0.012) * U,
+                                        chest_front - mix(0.010, 0.018) * U),
+                          breast_r, mix(0.03, 0.02) * U, e_trunk * 0.8));
     // Shoulder girdle: collar to shoulder (trapezius and deltoid).
     const int collar = side == 0 ? kLeftCollar : kRightCollar;
     const int shoulder = side == 0 ? kLeftShoulder : kRightShoulder;
@@ -125,7 +142,7 @@ ImplicitBody::ImplicitBody(const Skeleton& sk, const BodyShape& shape, const Bod
     c.push_back(Cone(collar, collar_root, P(shoulder), 0.034 * U * std::sqrt(tg), mix(0.033, 0.029) * U * lg, kt, e_trunk));
   }
   const Vec3 neck_base = P(kNeck) - Vec3(0, 0.03 * U, 0);
-  c.push_back(Cone(kNeck, neck_base, P(kHead), mix(0.035, 0.031) * U * tg, mix(0.031, 0.027) * U * eg,
+  c.push_back(Cone(kNeck, neck_base, P(kHead), mix(0.033, 0.030) * U * tg, mix(0.030, 0.026) * U * eg,
                    0.025 * U, e_limb));
   const Vec3 head = P(kHead);
   const double head_r = mix(1.0, 0.96) * U;
@@ -133,8 +150,12 @@ ImplicitBody::ImplicitBody(const Skeleton& sk, const BodyShape& shape, const Bod
                         0.02 * U, e_face));
   c.push_back(Ellipsoid(kHead, head + Vec3(0, 0.004 * U, 0.024 * U), Vec3(0.034 * head_r, 0.032 * U, 0.038 * head_r),
                         0.025 * U, e_face));
-  c.push_back(Ellipsoid(kHead, head + Vec3(0, 0.030 * U, 0.062 * head_r), U * Vec3(0.008, 0.014, 0.012),
-                        0.008 * U, e_face * 0.8));
+  c.push_back(Cone(kHead, head + Vec3(0, 0.040 * U, 0.058 * head_r), head + Vec3(0, 0.019 * U, 0.064 * head_r),
+                   0.004 * U, 0.0075 * U, 0.008 * U, e_face * 0.8));
+  for (double sx : {1.0, -1.0}) {
+    c.push_back(Ellipsoid(kHead, head + Vec3(sx * 0.041 * head_r, 0.028 * U, -0.006 * U), U * Vec3(0.007, 0.017, 0.010),
+                          0.005 * U, e_face * 0.8));
+  }
   core_.Seal();
   hip_blend_ = 0.03 * U;
   sole_y_ = sole_y;
@@ -162,21 +183,21 @@ ImplicitBody::ImplicitBody(const Skeleton& sk, const BodyShape& shape, const Bod
     const Vec3 heel = ankle + Vec3(0, 0, 0) - 0.028 * U * fwd;
     const Vec3 heel_low(heel.x(), sole_y + 0.026 * U, heel.z());
     leg.prims.push_back(Cone(kLeftAnkle + o, ankle, heel_low, 0.019 * U * eg, 0.024 * U * eg, 0.012 * U, e_foot));
-    const double foot_half_h = 0.021 * U * eg;
     const Vec3 mid_foot = 0.5 * (heel_low + ball);
     const double foot_len = (ball - heel_low).dot(fwd);
-    leg.prims.push_back(Box(kLeftAnkle + o, Vec3(mid_foot.x(), sole_y + foot_half_h, mid_foot.z()), foot_axes,
-                            Vec3(0.027 * U * eg, foot_half_h, 0.5 * foot_len + 0.012 * U), 0.016 * U, 0.022 * U, e_foot));
+    leg.prims.push_back(Ellipsoid(kLeftAnkle + o, Vec3(mid_foot.x(), sole_y, mid_foot.z()),
+                                  U * Vec3(0.030 * eg, 0.038 * eg, 0.5 * foot_len / U + 0.018), 0.022 * U, e_foot,
+                                  foot_axes));
     const double toe_half_h = 0.012 * U * eg;
     leg.prims.push_back(Box(kLeftFoot + o, Vec3(ball.x(), sole_y + toe_half_h, ball.z()) + 0.018 * U * fwd, foot_axes,
-                            Vec3(0.026 * U * eg, toe_half_h, 0.030 * U), 0.0105 * U, 0.012 * U, e_foot));
+                            Vec3(0.026 * U * eg, toe_half_h, 0.030 * U), 0.0105 * U, 0.02 * U, e_foot));
     leg.Seal();
 
     // Arm: upper arm and forearm.
     Part& arm = arms_[side];
     const Vec3 shoulder = P(kLeftShoulder + o), elbow = P(kLeftElbow + o), wrist = P(kLeftWrist + o);
     arm.prims.push_back(Cone(kLeftShoulder + o, shoulder, elbow, mix(0.029, 0.026) * U * lg, mix(0.020, 0.018) * U * lg, 0, e_limb));
-    arm.prims.push_back(Cone(kLeftElbow + o, elbow, wrist, mix(0.021, 0.019) * U * lg, mix(0.0145, 0.013) * U * eg, 0.015 * U, e_limb));
+    arm.prims.push_back(Cone(kLeftElbow + o, elbow, wrist, mix(0.0225, 0.020) * U * lg, mix(0.0145, 0.013) * U * eg, 0.015 * U, e_limb));
     arm.Seal();
 
     // Hand: palm box plus five finger chains, each blended only with the palm.
@@ -278,12 +299,24 @@ Eigen::Vector3d ImplicitBody::Project(const Vec3& p) const {
 }
 
 double ImplicitBody::RelativeEdgeLength(const Vec3& p) const {
-  double best = std::numeric_limits<double>::infinity();
+  // Primitives whose lower bound is 0.1 m beyond one evaluated value weigh < e^-10 of the
+  // nearest: they are skipped (left at +inf). The rest are evaluated exactly.
   thread_local std::vector<double> d;
   d.resize(all_.size());
-  for (size_t i = 0; i < all_.size(); ++i) best = std::min(best, d[i] = all_[i]->Value(p));
+  size_t nearest = 0;
+  for (size_t i = 0; i < all_.size(); ++i) {
+    d[i] = all_[i]->LowerBound(p);
+    if (d[i] < d[nearest]) nearest = i;
+  }
+  const double cutoff = all_[nearest]->Value(p) + 0.1;
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < all_.size(); ++i) {
+    d[i] = d[i] < cutoff ? all_[i]->Value(p) : std::numeric_limits<double>::infinity();
+    best = std::min(best, d[i]);
+  }
   double wsum = 0, esum = 0;
   for (size_t i = 0; i < all_.size(); ++i) {
+    if (d[i] - best > 0.1) continue;
     const double w = std::exp(-(d[i] - best) / 0.01);
     wsum += w;
     esum += w * all_[i]->edge;

@@ -65,8 +65,14 @@ class ImplicitBody {
     Eigen::Vector3d r = Eigen::Vector3d::Zero();         // semi-axes / half extents
     double blend = 0;  // smooth-min radius with what precedes it in its part, metres
     double edge = 1;   // relative edge length
+    // Bounding sphere (set by Part::Seal) for LowerBound.
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    double bound = 0, bound_scale = 1;
     double Value(const Eigen::Vector3d& p) const;
     double BoundRadius() const;
+    // A value <= Value(p) from the bounding sphere alone (one norm): the smooth-min chains
+    // skip a primitive that provably cannot change their result.
+    double LowerBound(const Eigen::Vector3d& p) const { return ((p - centre).norm() - bound) * bound_scale; }
   };
   // A chain of primitives combined left to right with their blend radii, with a bounding
   // sphere for culling.

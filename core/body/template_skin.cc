@@ -1,8 +1,10 @@
 #include "core/body/template_skin.h"
 
+#include <chrono>
 #include <cmath>
 #include <string>
 
+#include "core/body/narrow_band.h"
 #include "core/geometry/iso_surface.h"
 #include "core/geometry/remesh.h"
 #include "core/geometry/scalar_grid.h"
@@ -11,13 +13,21 @@ namespace aura {
 
 TriMesh MeshTemplateSkin(const ImplicitBody& body, const TemplateSkinOptions& options,
                          const std::function<void(std::string_view)>& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
   auto report = [&](const std::string& s) {
-    if (progress) progress(s);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (!progress) return;
+    // Appended piecewise: GCC 12 misreports -Wrestrict on a chain of string operator+.
+    std::string line = std::to_string(static_cast<int>(ms));
+    line.append(" ms: ").append(s);
+    progress(line);
   };
   ScalarGrid grid = MakeGrid(body.BoxMin(), body.BoxMax(), options.grid_spacing);
   report("sampling implicit body on " + std::to_string(grid.dims.x()) + "x" +
          std::to_string(grid.dims.y()) + "x" + std::to_string(grid.dims.z()) + " grid");
-  FillGrid(&grid, [&](const Eigen::Vector3d& p) { return body.Value(p); });
+  const NarrowBandStats band = FillGridNearSurface(&grid, [&](const Eigen::Vector3d& p) { return body.Value(p); });
+  report("evaluated " + std::to_string(band.evaluated) + " of " + std::to_string(band.total) +
+         " samples (narrow band)");
   const TriMesh fine = ExtractIsoSurface(grid, 0.0);
   grid = ScalarGrid();  // release the samples before remeshing
   report("iso-surface: " + std::to_string(fine.V.rows()) + " vertices");
