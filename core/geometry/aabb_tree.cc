@@ -50,6 +50,10 @@ int AabbTree::BuildRange(int begin, int end, const std::vector<Eigen::Vector3d>&
 void AabbTree::Refit(const std::vector<Eigen::AlignedBox3d>& boxes) {
   assert(boxes.size() == item_boxes_.size() && "AabbTree::Refit: item count changed");
   item_boxes_ = boxes;
+  RefitNodes();
+}
+
+void AabbTree::RefitNodes() {
   // Children follow their parent in preorder, so a reverse sweep sees children first.
   for (int n = static_cast<int>(nodes_.size()) - 1; n >= 0; --n) {
     Node& node = nodes_[n];

@@ -33,6 +33,14 @@ class AabbTree {
   // keeping the topology. Cheap (linear), but the tree degrades if items move far.
   void Refit(const std::vector<Eigen::AlignedBox3d>& boxes);
 
+  // The same, with item i's new box written by set_box(i, &box): no intermediate box vector
+  // (TriangleTree::Refit computes face boxes straight into the tree).
+  template <typename SetBox>
+  void RefitInPlace(SetBox&& set_box) {
+    for (int i = 0; i < static_cast<int>(item_boxes_.size()); ++i) set_box(i, &item_boxes_[i]);
+    RefitNodes();
+  }
+
   bool empty() const { return nodes_.empty(); }
   // nodes()[0] is the root. Children always have larger indices than their parent.
   const std::vector<Node>& nodes() const { return nodes_; }
@@ -65,6 +73,7 @@ class AabbTree {
 
  private:
   int BuildRange(int begin, int end, const std::vector<Eigen::Vector3d>& centers);
+  void RefitNodes();
 
   std::vector<Node> nodes_;
   std::vector<int> items_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -17,16 +18,63 @@ using Vec3 = Eigen::Vector3d;
 // Face list plus vertex-to-face incidence; dead faces/vertices are flagged, compacted at the end.
 class EditableMesh {
  public:
-  EditableMesh(const TriMesh& m, const RemeshOptions& opt) : opt_(opt) {
-    for (int v = 0; v < m.V.rows(); ++v) V_.push_back(m.V.row(v).transpose());
-    for (int f = 0; f < m.F.rows(); ++f) F_.push_back({m.F(f, 0), m.F(f, 1), m.F(f, 2)});
+  // exact_sizes false: the sizing field is evaluated once per cell of a grid three mean edge
+  // lengths wide (at the cell centre) instead of at every vertex, for the decimation pre-pass
+  // (whose thresholds are far from the 4/5 collapse bound, so a few percent do not matter).
+  EditableMesh(const TriMesh& m, const RemeshOptions& opt, bool exact_sizes = true) : opt_(opt) {
+    V_.resize(static_cast<size_t>(m.V.rows()));
+    for (int v = 0; v < m.V.rows(); ++v) V_[v] = m.V.row(v).transpose();
+    F_.resize(static_cast<size_t>(m.F.rows()));
+    for (int f = 0; f < m.F.rows(); ++f) F_[f] = {m.F(f, 0), m.F(f, 1), m.F(f, 2)};
     face_alive_.assign(F_.size(), true);
     vert_alive_.assign(V_.size(), true);
-    VF_.assign(V_.size(), {});
+    std::vector<int> valence(V_.size(), 0);
+    for (const auto& t : F_)
+      for (int v : t) ++valence[v];
+    VF_.resize(V_.size());
+    for (size_t v = 0; v < V_.size(); ++v) VF_[v].reserve(static_cast<size_t>(valence[v]));
     for (int f = 0; f < static_cast<int>(F_.size()); ++f)
       for (int v : F_[f]) VF_[v].push_back(f);
-    L_.resize(V_.size());
-    UpdateAllSizes();
+    if (exact_sizes) {
+      UpdateAllSizes();
+    } else {
+      ApproximateSizes();
+    }
+  }
+
+  void ApproximateSizes() {
+    L_.assign(V_.size(), 0.0);
+    if (V_.empty() || F_.empty()) return;
+    double edge_sum = 0;
+    for (const auto& t : F_)
+      for (int i = 0; i < 3; ++i) edge_sum += Length(t[i], t[(i + 1) % 3]);
+    const double cell = 3.0 * edge_sum / (3.0 * static_cast<double>(F_.size()));
+    Eigen::AlignedBox3d box;
+    for (const Vec3& p : V_) box.extend(p);
+    auto cell_of = [&](const Vec3& p) {
+      const Eigen::Array3d q = ((p - box.min()) / cell).array().floor();
+      return (static_cast<std::uint64_t>(q.x()) << 42) | (static_cast<std::uint64_t>(q.y()) << 21) |
+             static_cast<std::uint64_t>(q.z());
+    };
+    if (cell <= 0 || ((box.max() - box.min()) / cell).maxCoeff() >= (1 << 21) - 1) {
+      UpdateAllSizes();  // degenerate or huge extent: no cache
+      return;
+    }
+    std::vector<std::uint64_t> key(V_.size());
+    tbb::parallel_for(0, static_cast<int>(V_.size()), [&](int v) { key[v] = cell_of(V_[v]); });
+    std::vector<std::uint64_t> cells = key;
+    std::sort(cells.begin(), cells.end());
+    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+    std::vector<double> size(cells.size());
+    tbb::parallel_for(0, static_cast<int>(cells.size()), [&](int c) {
+      const std::uint64_t k = cells[c];
+      const Vec3 q(static_cast<double>(k >> 42), static_cast<double>((k >> 21) & ((1u << 21) - 1)),
+                   static_cast<double>(k & ((1u << 21) - 1)));
+      size[c] = opt_.target_edge_length(box.min() + cell * (q + Vec3::Constant(0.5)));
+    });
+    tbb::parallel_for(0, static_cast<int>(V_.size()), [&](int v) {
+      L_[v] = size[std::lower_bound(cells.begin(), cells.end(), key[v]) - cells.begin()];
+    });
   }
 
   void UpdateAllSizes() {
@@ -116,22 +164,35 @@ class EditableMesh {
   }
 
   // Collapses a into b, moving b to p. Returns false (and changes nothing) if unsafe.
-  bool CollapseEdge(int a, int b, const Vec3& p, double max_len) {
+  // exact_size: evaluate the sizing field at p; otherwise interpolate the endpoints' values
+  // (the decimation pre-pass, which refreshes all sizes when it ends).
+  bool CollapseEdge(int a, int b, const Vec3& p, double max_len, bool exact_size = true) {
     int fs[2];
     if (EdgeFaces(a, b, fs) != 2) return false;
     const int c = Opposite(fs[0], a, b), d = Opposite(fs[1], a, b);
     if (c == d || Valence(c) <= 3 || Valence(d) <= 3) return false;
-    Neighbors(a, &na_);
-    Neighbors(b, &nb_);
-    common_.clear();
-    std::set_intersection(na_.begin(), na_.end(), nb_.begin(), nb_.end(),
-                          std::back_inserter(common_));
-    if (common_.size() != 2) return false;  // link condition
-    if (static_cast<int>(na_.size() + nb_.size()) - 4 < 3) return false;
-    for (int n : na_)
-      if (n != b && (V_[n] - p).norm() > max_len) return false;
-    for (int n : nb_)
-      if (n != a && (V_[n] - p).norm() > max_len) return false;
+    if (Valence(a) + Valence(b) - 4 < 3) return false;
+    // Link condition: a and b share exactly the two neighbours c and d. Marks instead of
+    // sorted neighbour sets: this runs ~10^5 times when decimating an iso-surface.
+    if (mark_.size() < V_.size()) mark_.resize(V_.size(), 0);
+    stamp_ += 2;
+    for (int f : VF_[a])
+      for (int n : F_[f]) {
+        if (n == a) continue;
+        if ((V_[n] - p).norm() > max_len && n != b) return false;
+        mark_[n] = stamp_;
+      }
+    int common = 0;
+    for (int f : VF_[b])
+      for (int n : F_[f]) {
+        if (n == b) continue;
+        if ((V_[n] - p).norm() > max_len && n != a) return false;
+        if (mark_[n] == stamp_) {
+          mark_[n] = stamp_ + 1;
+          ++common;
+        }
+      }
+    if (common != 2) return false;
     // No fold: every surviving face around a or b keeps its orientation.
     for (int v : {a, b}) {
       for (int f : VF_[v]) {
@@ -162,7 +223,7 @@ class EditableMesh {
     VF_[a].clear();
     vert_alive_[a] = false;
     V_[b] = p;
-    L_[b] = opt_.target_edge_length(p);
+    L_[b] = exact_size ? opt_.target_edge_length(p) : 0.5 * (L_[a] + L_[b]);
     return true;
   }
 
@@ -217,6 +278,38 @@ class EditableMesh {
       if (CollapseEdge(a, b, mid, 4.0 / 3.0 * target)) ++n;
     }
     return n;
+  }
+
+  // One sweep of the coarse decimation pre-pass: collapses, to its midpoint, every edge
+  // shorter than `ratio` times its target that passes the safety checks. Each undirected edge
+  // of the closed manifold is visited once, from the face that traverses it from the smaller
+  // to the larger index, in face order: no edge list is built or sorted.
+  int DecimatePass(double ratio) {
+    int n = 0;
+    const int num_faces = static_cast<int>(F_.size());
+    for (int f = 0; f < num_faces; ++f) {
+      for (int i = 0; i < 3; ++i) {
+        if (!face_alive_[f]) break;
+        const int a = F_[f][i], b = F_[f][(i + 1) % 3];
+        if (a > b) continue;
+        const double target = Target(a, b);
+        if ((V_[a] - V_[b]).squaredNorm() >= ratio * ratio * target * target) continue;
+        if (CollapseEdge(a, b, 0.5 * (V_[a] + V_[b]), 4.0 / 3.0 * target, /*exact_size=*/false)) ++n;
+      }
+    }
+    return n;
+  }
+
+  // Median over faces of (first edge length / its target): ~1 for a mesh at the target
+  // resolution, ~0.1 for a marching-tetrahedra iso-surface of the body.
+  double MedianEdgeRatio() const {
+    std::vector<double> ratio;
+    ratio.reserve(F_.size());
+    for (size_t f = 0; f < F_.size(); ++f)
+      if (face_alive_[f]) ratio.push_back(Length(F_[f][0], F_[f][1]) / Target(F_[f][0], F_[f][1]));
+    if (ratio.empty()) return 1.0;
+    std::nth_element(ratio.begin(), ratio.begin() + ratio.size() / 2, ratio.end());
+    return ratio[ratio.size() / 2];
   }
 
   void FlipAll() {
@@ -290,13 +383,34 @@ class EditableMesh {
   std::vector<bool> face_alive_, vert_alive_;
   std::vector<std::vector<int>> VF_;
   std::vector<double> L_;
-  std::vector<int> na_, nb_, common_;
+  std::vector<int> mark_;  // link-condition marks, see CollapseEdge
+  int stamp_ = 0;
 };
 
 }  // namespace
 
 TriMesh Remesh(const TriMesh& input, const RemeshOptions& options) {
-  EditableMesh mesh(input, options);
+  // Coarse-to-fine: an input much finer than the sizing field (an iso-surface with ~80x the
+  // target vertex count) is first decimated by cheap sweeps with a rising length threshold,
+  // which approximate shortest-edge-first order, down to edges of ~0.6 of the target (~2.5x
+  // the final vertex count). The isotropic iterations below then start from a mesh near the
+  // target resolution instead of spending most of their time on one-at-a-time collapses of
+  // the fine input. Only inputs whose median edge is below half its target are pre-decimated;
+  // others (a badly shaped mesh near the target resolution) go straight to the iterations,
+  // exactly as without the pre-pass.
+  TriMesh coarse;
+  bool decimated = false;
+  {
+    EditableMesh fine(input, options, /*exact_sizes=*/false);
+    if (fine.MedianEdgeRatio() < 0.5) {
+      for (const double ratio : {0.2, 0.3, 0.4, 0.5, 0.6}) fine.DecimatePass(ratio);
+      coarse = fine.Compact();
+      decimated = true;
+    }
+  }
+  // Rebuilt from the compacted mesh: exact sizes, and no dead entries for every later sweep
+  // to skip.
+  EditableMesh mesh(decimated ? coarse : input, options);
   for (int it = 0; it < options.iterations; ++it) {
     mesh.SplitLong();
     // Repeat collapses while they make progress: a fine input (an iso-surface) may need to

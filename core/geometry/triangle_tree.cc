@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 
 namespace aura {
@@ -73,38 +74,60 @@ TriangleTree::TriangleTree(const TriMesh& mesh) : mesh_(mesh) {
     }
     i = j;
   }
-  boxes_.resize(static_cast<std::size_t>(num_faces));
-  face_normals_.resize(static_cast<std::size_t>(num_faces));
-  vertex_normals_.resize(static_cast<std::size_t>(mesh_.V.rows()));
-  UpdateGeometry();
-  tree_ = AabbTree(boxes_);
+  vertex_face_begin_.assign(static_cast<std::size_t>(mesh_.V.rows()) + 1, 0);
+  for (int f = 0; f < num_faces; ++f)
+    for (int k = 0; k < 3; ++k) ++vertex_face_begin_[mesh_.F(f, k) + 1];
+  for (std::size_t v = 1; v < vertex_face_begin_.size(); ++v) vertex_face_begin_[v] += vertex_face_begin_[v - 1];
+  vertex_faces_.resize(static_cast<std::size_t>(num_faces) * 3);
+  std::vector<int> fill(vertex_face_begin_.begin(), vertex_face_begin_.end() - 1);
+  for (int f = 0; f < num_faces; ++f)
+    for (int k = 0; k < 3; ++k) vertex_faces_[fill[mesh_.F(f, k)]++] = 3 * f + k;
+  std::vector<Eigen::AlignedBox3d> boxes(static_cast<std::size_t>(num_faces));
+  for (int f = 0; f < num_faces; ++f) boxes[f] = FaceBox(f);
+  tree_ = AabbTree(boxes);
 }
 
 void TriangleTree::Refit(const Vertices& V) {
   assert(V.rows() == mesh_.V.rows() && "TriangleTree::Refit: vertex count changed");
   mesh_.V = V;  // same size: Eigen copies into the existing storage
-  UpdateGeometry();
-  tree_.Refit(boxes_);
+  tree_.RefitInPlace([this](int f, Eigen::AlignedBox3d* box) { *box = FaceBox(f); });
 }
 
-void TriangleTree::UpdateGeometry() {
-  std::fill(vertex_normals_.begin(), vertex_normals_.end(), Eigen::Vector3d::Zero());
-  for (Eigen::Index f = 0; f < mesh_.F.rows(); ++f) {
-    Eigen::Vector3d x[3];
-    boxes_[f].setEmpty();
-    for (int k = 0; k < 3; ++k) {
-      x[k] = mesh_.V.row(mesh_.F(f, k)).transpose();
-      boxes_[f].extend(x[k]);
-    }
-    const Eigen::Vector3d n = (x[1] - x[0]).cross(x[2] - x[0]);
-    const double len = n.norm();
-    face_normals_[f] = len > 0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero();
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d e1 = x[(k + 1) % 3] - x[k], e2 = x[(k + 2) % 3] - x[k];
-      const double angle = std::atan2(e1.cross(e2).norm(), e1.dot(e2));
-      vertex_normals_[mesh_.F(f, k)] += angle * face_normals_[f];
-    }
+Eigen::AlignedBox3d TriangleTree::FaceBox(int f) const {
+  const double* a = mesh_.V.row(mesh_.F(f, 0)).data();
+  const double* b = mesh_.V.row(mesh_.F(f, 1)).data();
+  const double* c = mesh_.V.row(mesh_.F(f, 2)).data();
+  Eigen::AlignedBox3d box;
+  for (int d = 0; d < 3; ++d) {
+    box.min()[d] = std::min(a[d], std::min(b[d], c[d]));
+    box.max()[d] = std::max(a[d], std::max(b[d], c[d]));
   }
+  return box;
+}
+
+Eigen::Vector3d TriangleTree::FaceNormal(int f) const {
+  const Eigen::Vector3d x0 = mesh_.V.row(mesh_.F(f, 0)).transpose();
+  const Eigen::Vector3d x1 = mesh_.V.row(mesh_.F(f, 1)).transpose();
+  const Eigen::Vector3d x2 = mesh_.V.row(mesh_.F(f, 2)).transpose();
+  const Eigen::Vector3d n = (x1 - x0).cross(x2 - x0);
+  const double len = n.norm();
+  return len > 0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero();
+}
+
+Eigen::Vector3d TriangleTree::VertexNormal(int v) const {
+  // Only queries whose closest feature is a vertex need this (a minority), so it is computed
+  // here from the one-ring rather than for every vertex at every refit; summed in the same
+  // order as a per-refit accumulation over faces would, so the value is the same.
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  for (int i = vertex_face_begin_[v]; i < vertex_face_begin_[v + 1]; ++i) {
+    const int f = vertex_faces_[i] / 3, k = vertex_faces_[i] % 3;
+    const Eigen::Vector3d x = mesh_.V.row(mesh_.F(f, k)).transpose();
+    const Eigen::Vector3d e1 = mesh_.V.row(mesh_.F(f, (k + 1) % 3)).transpose() - x;
+    const Eigen::Vector3d e2 = mesh_.V.row(mesh_.F(f, (k + 2) % 3)).transpose() - x;
+    const double angle = std::atan2(e1.cross(e2).norm(), e1.dot(e2));
+    normal += angle * FaceNormal(f);
+  }
+  return normal;
 }
 
 int TriangleTree::Closest(const Eigen::Vector3d& p, double upper_bound,
@@ -147,7 +170,11 @@ int TriangleTree::Closest(const Eigen::Vector3d& p, double upper_bound,
       stack[top++] = dl < dr ? node.left : node.right;
     }
   }
-  assert(best_feature >= 0 && "TriangleTree: upper_bound below the true distance");
+  if (best_feature < 0) {  // nothing within upper_bound
+    out->face = -1;
+    out->distance = std::numeric_limits<double>::infinity();
+    return -1;
+  }
   out->distance = std::sqrt(best2);
   return best_feature;
 }
@@ -165,19 +192,33 @@ double TriangleTree::SignedDistance(const Eigen::Vector3d& p, double upper_bound
 
 double TriangleTree::SignedDistance(const Eigen::Vector3d& p, double upper_bound,
                                     ClosestPointResult* closest) const {
-  const int feature = Closest(p, upper_bound, closest);
-  const int f = closest->face;
+  double d = 0.0;
+  const bool found = SignedDistanceWithin(p, upper_bound, &d, closest);
+  assert(found && "TriangleTree: upper_bound below the true distance");
+  (void)found;
+  return d;
+}
+
+bool TriangleTree::SignedDistanceWithin(const Eigen::Vector3d& p, double bound,
+                                        double* signed_distance,
+                                        ClosestPointResult* closest) const {
+  ClosestPointResult local;
+  ClosestPointResult* out = closest != nullptr ? closest : &local;
+  const int feature = Closest(p, bound, out);
+  if (feature < 0) return false;
+  const int f = out->face;
   Eigen::Vector3d normal;
   if (feature < 3) {
-    normal = vertex_normals_[mesh_.F(f, feature)];
+    normal = VertexNormal(mesh_.F(f, feature));
   } else if (feature < 6) {
     const int neighbor = edge_neighbor_[3 * f + (feature - 3)];
-    normal = face_normals_[f] + (neighbor >= 0 ? face_normals_[neighbor] : Eigen::Vector3d::Zero());
+    normal = FaceNormal(f) + (neighbor >= 0 ? FaceNormal(neighbor) : Eigen::Vector3d::Zero());
   } else {
-    normal = face_normals_[f];
+    normal = FaceNormal(f);
   }
-  const double side = (p - closest->point).dot(normal);
-  return side < 0 ? -closest->distance : closest->distance;
+  const double side = (p - out->point).dot(normal);
+  *signed_distance = side < 0 ? -out->distance : out->distance;
+  return true;
 }
 
 double TriangleTree::WindingNumber(const Eigen::Vector3d& p) const {

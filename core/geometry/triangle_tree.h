@@ -34,7 +34,9 @@ class TriangleTree {
   // Exact closest point on the mesh surface to p (ties broken arbitrarily). upper_bound
   // (metres) is an optional distance known to be >= the true one, e.g. |p - q| for a surface
   // point q found by a neighbouring query; it only prunes the search (coherent grid queries
-  // get much faster) and never changes the answer. Must not be below the true distance.
+  // get much faster) and never changes the answer. If upper_bound is below the true distance
+  // the result is "farther than the bound": face == -1 and distance == +infinity (point and
+  // barycentric unset), found quickly since the bound prunes nearly the whole tree.
   ClosestPointResult ClosestPoint(const Eigen::Vector3d& p,
                                   double upper_bound = kNoBound) const;
 
@@ -46,8 +48,17 @@ class TriangleTree {
   // WindingNumber there).
   double SignedDistance(const Eigen::Vector3d& p, double upper_bound = kNoBound) const;
   // The same, also returning the closest point (for callers that reuse it as a bound).
+  // upper_bound must not be below the true distance (asserted); use SignedDistanceWithin
+  // when it may be.
   double SignedDistance(const Eigen::Vector3d& p, double upper_bound,
                         ClosestPointResult* closest) const;
+
+  // Bounded query: true, with *signed_distance as SignedDistance would return it, if the
+  // distance from p to the surface is <= bound (metres); false ("farther than bound",
+  // *signed_distance untouched, closest->face == -1) otherwise. Cheap when false: the bound
+  // prunes the tree. closest may be null.
+  bool SignedDistanceWithin(const Eigen::Vector3d& p, double bound, double* signed_distance,
+                            ClosestPointResult* closest = nullptr) const;
 
   // Generalized winding number (Jacobson et al. 2013): sum over faces of the signed solid
   // angle they subtend at p, over 4 pi. For a closed outward mesh it is 1 inside, 0 outside
@@ -56,9 +67,11 @@ class TriangleTree {
   // meant for occasional point classification, not for dense grids.
   double WindingNumber(const Eigen::Vector3d& p) const;
 
-  // Moves the vertices (same count, same faces) and updates every box and pseudo-normal
-  // without rebuilding the tree topology; allocation-free. Query speed degrades if the mesh
-  // deforms far from the shape the tree was built on; rebuild then.
+  // Moves the vertices (same count, same faces) and updates every box without rebuilding the
+  // tree topology; allocation-free. Query speed degrades if the mesh deforms far from the
+  // shape the tree was built on; rebuild then. Pseudo-normals are not stored: a signed query
+  // computes the one it needs from the current vertices (see SignedDistance), so a refit costs
+  // only the face boxes and the node sweep.
   void Refit(const Vertices& V);
 
   const TriMesh& mesh() const { return mesh_; }
@@ -67,15 +80,21 @@ class TriangleTree {
   // Returns the closest feature: 0-2 a vertex (corner index), 3-5 the edge starting at corner
   // (feature - 3), 6 the face interior.
   int Closest(const Eigen::Vector3d& p, double upper_bound, ClosestPointResult* out) const;
-  void UpdateGeometry();
+  Eigen::AlignedBox3d FaceBox(int f) const;
+  // Unit normal of face f (zero if degenerate), outward for outward meshes.
+  Eigen::Vector3d FaceNormal(int f) const;
+  // Angle-weighted pseudo-normal of vertex v, not normalized: sum over its faces, in
+  // increasing face order, of corner angle * unit face normal.
+  Eigen::Vector3d VertexNormal(int v) const;
 
   TriMesh mesh_;
   AabbTree tree_;
-  std::vector<Eigen::AlignedBox3d> boxes_;
   // Face f's neighbour across edge (F(f,k), F(f,k+1)), or -1 on a boundary.
   std::vector<int> edge_neighbor_;
-  std::vector<Eigen::Vector3d> face_normals_;   // unit, outward for outward meshes
-  std::vector<Eigen::Vector3d> vertex_normals_;  // angle-weighted, not normalized
+  // Faces around each vertex, ascending (CSR): vertex v's are
+  // vertex_faces_[vertex_face_begin_[v] .. vertex_face_begin_[v + 1]), as 3 * face + corner.
+  std::vector<int> vertex_face_begin_;
+  std::vector<int> vertex_faces_;
 };
 
 }  // namespace aura

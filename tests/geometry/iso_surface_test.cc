@@ -5,6 +5,13 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
+#include <random>
+#include <tbb/global_control.h>
+#include <unordered_map>
+#include <array>
+#include <cstdint>
+#include <cstring>
+#include <algorithm>
 
 #include "core/geometry/mesh_topology.h"
 #include "core/geometry/scalar_grid.h"
@@ -29,6 +36,94 @@ double MinTriangleArea(const TriMesh& m) {
     min_area = std::min(min_area, 0.5 * (b - a).cross(c - a).norm());
   }
   return min_area;
+}
+
+
+// The original single-sweep extractor (cells by k, j, i; vertices numbered by first use,
+// welded with a hash map): the reference the parallel, block-skipping one must reproduce
+// bit for bit, in vertex and triangle order.
+TriMesh ReferenceExtract(const ScalarGrid& grid, double iso) {
+  if (grid.dims.minCoeff() < 2) return {};
+  const int perms[6][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {0, 2, 1}, {2, 1, 0}, {1, 0, 2}};
+  std::array<std::array<int, 4>, 6> tets{};
+  for (int t = 0; t < 6; ++t) {
+    const int c1 = 1 << perms[t][0], c2 = c1 | (1 << perms[t][1]);
+    tets[t] = {0, c1, c2, 7};
+    if (t >= 3) std::swap(tets[t][2], tets[t][3]);
+  }
+  std::unordered_map<std::uint64_t, int> vertex_of_edge;
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<std::array<int, 3>> faces;
+  auto edge_vertex = [&](const Eigen::Vector3i& a, const Eigen::Vector3i& b) {
+    const Eigen::Vector3i& lo = (a.array() <= b.array()).all() ? a : b;
+    const Eigen::Vector3i& hi = (&lo == &a) ? b : a;
+    const Eigen::Vector3i d = hi - lo;
+    const std::uint64_t key = static_cast<std::uint64_t>(grid.Index(lo.x(), lo.y(), lo.z())) * 8u +
+                              static_cast<std::uint64_t>(d.x() | (d.y() << 1) | (d.z() << 2));
+    const auto [it, inserted] = vertex_of_edge.try_emplace(key, static_cast<int>(positions.size()));
+    if (inserted) {
+      const double va = grid.At(lo.x(), lo.y(), lo.z()), vb = grid.At(hi.x(), hi.y(), hi.z());
+      const double t = std::clamp((iso - va) / (vb - va), 1e-6, 1.0 - 1e-6);
+      const Eigen::Vector3d pa = grid.Point(lo.x(), lo.y(), lo.z());
+      const Eigen::Vector3d pb = grid.Point(hi.x(), hi.y(), hi.z());
+      positions.push_back(pa + t * (pb - pa));
+    }
+    return it->second;
+  };
+  const Eigen::Vector3i& n = grid.dims;
+  for (int k = 0; k + 1 < n.z(); ++k)
+    for (int j = 0; j + 1 < n.y(); ++j)
+      for (int i = 0; i + 1 < n.x(); ++i) {
+        Eigen::Vector3i corner[8];
+        bool inside[8];
+        for (int c = 0; c < 8; ++c) {
+          corner[c] = Eigen::Vector3i(i, j, k) + Eigen::Vector3i(c & 1, (c >> 1) & 1, (c >> 2) & 1);
+          inside[c] = grid.At(corner[c].x(), corner[c].y(), corner[c].z()) < iso;
+        }
+        for (const auto& tet : tets) {
+          std::array<Eigen::Vector3i, 4> p;
+          std::array<bool, 4> in;
+          int num_inside = 0;
+          for (int v = 0; v < 4; ++v) p[v] = corner[tet[v]], num_inside += in[v] = inside[tet[v]];
+          if (num_inside == 0 || num_inside == 4) continue;
+          if (num_inside == 1 || num_inside == 3) {
+            static constexpr int kLoneFirst[4][4] = {{0, 1, 2, 3}, {1, 0, 3, 2}, {2, 3, 0, 1}, {3, 2, 1, 0}};
+            int s = 0;
+            while (in[s] != (num_inside == 1)) ++s;
+            const int* q = kLoneFirst[s];
+            const int e1 = edge_vertex(p[q[0]], p[q[1]]);
+            const int e2 = edge_vertex(p[q[0]], p[q[2]]);
+            const int e3 = edge_vertex(p[q[0]], p[q[3]]);
+            faces.push_back(num_inside == 1 ? std::array<int, 3>{e1, e2, e3} : std::array<int, 3>{e1, e3, e2});
+            continue;
+          }
+          static constexpr int kPairFirst[6][4] = {{0, 1, 2, 3}, {0, 2, 3, 1}, {0, 3, 1, 2},
+                                                   {1, 2, 0, 3}, {1, 3, 2, 0}, {2, 3, 0, 1}};
+          for (const auto& q : kPairFirst) {
+            if (!in[q[0]] || !in[q[1]]) continue;
+            const int ac = edge_vertex(p[q[0]], p[q[2]]);
+            const int ad = edge_vertex(p[q[0]], p[q[3]]);
+            const int bd = edge_vertex(p[q[1]], p[q[3]]);
+            const int bc = edge_vertex(p[q[1]], p[q[2]]);
+            faces.push_back({ac, ad, bd});
+            faces.push_back({ac, bd, bc});
+            break;
+          }
+        }
+      }
+  TriMesh mesh;
+  mesh.V.resize(static_cast<Eigen::Index>(positions.size()), 3);
+  for (std::size_t v = 0; v < positions.size(); ++v) mesh.V.row(static_cast<Eigen::Index>(v)) = positions[v].transpose();
+  mesh.F.resize(static_cast<Eigen::Index>(faces.size()), 3);
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    mesh.F.row(static_cast<Eigen::Index>(f)) << faces[f][0], faces[f][1], faces[f][2];
+  return mesh;
+}
+
+bool BitIdentical(const TriMesh& a, const TriMesh& b) {
+  return a.V.rows() == b.V.rows() && a.F.rows() == b.F.rows() &&
+         (a.V.size() == 0 || std::memcmp(a.V.data(), b.V.data(), sizeof(double) * a.V.size()) == 0) &&
+         a.F == b.F;
 }
 
 class SphereAtResolution : public testing::TestWithParam<double> {};
@@ -147,6 +242,50 @@ TEST(IsoSurfaceTest, NoCrossingGivesEmptyMesh) {
   const TriMesh m = ExtractIsoSurface(g, 0.0);
   EXPECT_EQ(m.F.rows(), 0);
   EXPECT_EQ(m.V.rows(), 0);
+}
+
+TEST(IsoSurfaceTest, MatchesTheSingleSweepReferenceBitForBit) {
+  // Smooth fields of several shapes and sizes (odd dims, grids thinner than a slab or a run,
+  // a surface crossing slab and run borders) and white noise, which exercises every
+  // tetrahedron case and a non-manifold-looking soup of tiny components.
+  std::vector<ScalarGrid> grids;
+  grids.push_back(SphereGrid(1.0, 0.05));
+  grids.push_back(SphereGrid(0.3, 0.1, {0.05, 0.0, -0.02}));
+  {
+    ScalarGrid g = MakeGrid({-1, -1, -0.5}, {1, 1, 0.5}, 0.04);  // torus
+    FillGrid(&g, [](const Eigen::Vector3d& p) { return std::hypot(std::hypot(p.x(), p.y()) - 0.6, p.z()) - 0.25; });
+    grids.push_back(g);
+  }
+  for (const Eigen::Vector3i& dims : {Eigen::Vector3i(37, 23, 19), Eigen::Vector3i(2, 2, 2), Eigen::Vector3i(40, 3, 9),
+                                     Eigen::Vector3i(3, 17, 2)}) {
+    ScalarGrid g;
+    g.origin = {0.1, -0.2, 0.3};
+    g.spacing = 0.01;
+    g.dims = dims;
+    std::mt19937 rng(static_cast<unsigned>(dims.prod()));
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    g.values.resize(g.NumSamples());
+    for (double& v : g.values) v = u(rng);
+    grids.push_back(g);
+  }
+  for (std::size_t i = 0; i < grids.size(); ++i) {
+    const TriMesh expected = ReferenceExtract(grids[i], 0.0);
+    const TriMesh actual = ExtractIsoSurface(grids[i], 0.0);
+    EXPECT_TRUE(BitIdentical(actual, expected)) << "grid " << i << ": " << actual.V.rows() << " vs "
+                                                << expected.V.rows() << " vertices";
+    EXPECT_TRUE(BitIdentical(ExtractIsoSurface(grids[i], 0.2), ReferenceExtract(grids[i], 0.2))) << "grid " << i;
+  }
+}
+
+TEST(IsoSurfaceTest, OutputDoesNotDependOnTheThreadCount) {
+  const ScalarGrid g = SphereGrid(1.0, 0.04);
+  const TriMesh serial = [&] {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    return ExtractIsoSurface(g, 0.0);
+  }();
+  for (int run = 0; run < 3; ++run) EXPECT_TRUE(BitIdentical(ExtractIsoSurface(g, 0.0), serial)) << run;
+  tbb::global_control many(tbb::global_control::max_allowed_parallelism, 8);
+  EXPECT_TRUE(BitIdentical(ExtractIsoSurface(g, 0.0), serial));
 }
 
 }  // namespace

@@ -142,5 +142,59 @@ TEST(TriangleTreeTest, QueriesAllocateNothing) {
   EXPECT_EQ(g_allocations.load() - before, 0);
 }
 
+TEST(TriangleTreeTest, BoundedQueryReportsFartherThanTheBound) {
+  const TriangleTree tree(UvSphere(V3::Zero(), 0.5, 32, 16));
+  const V3 far(0.0, 0.0, 2.0), near(0.1, 0.05, 0.52);
+  const double d_far = tree.SignedDistance(far), d_near = tree.SignedDistance(near);
+  double d = 123.0;
+  EXPECT_FALSE(tree.SignedDistanceWithin(far, 0.5 * d_far, &d));
+  EXPECT_EQ(d, 123.0);
+  ClosestPointResult closest;
+  EXPECT_FALSE(tree.SignedDistanceWithin(far, 0.5 * d_far, &d, &closest));
+  EXPECT_EQ(closest.face, -1);
+  const ClosestPointResult none = tree.ClosestPoint(far, 0.5 * d_far);
+  EXPECT_EQ(none.face, -1);
+  EXPECT_EQ(none.distance, INFINITY);
+  ASSERT_TRUE(tree.SignedDistanceWithin(near, 0.1, &d, &closest));
+  EXPECT_EQ(d, d_near);
+  EXPECT_GE(closest.face, 0);
+  ASSERT_TRUE(tree.SignedDistanceWithin(V3(0.05, -0.1, 0.1), 1.0, &d));  // inside: negative
+  EXPECT_LT(d, 0.0);
+  // A bound equal to the true distance still finds it.
+  EXPECT_TRUE(tree.SignedDistanceWithin(far, std::abs(d_far), &d));
+  EXPECT_EQ(d, d_far);
+}
+
+TEST(TriangleTreeTest, RefitMatchesAFreshTreeOnADeformedSphere) {
+  // Pseudo-normals are computed from the refitted vertices at query time: after a non-rigid
+  // deformation the refitted tree must give exactly the distances of a tree built on it.
+  const TriMesh rest = UvSphere(V3::Zero(), 0.5, 24, 12);
+  TriangleTree tree(rest);
+  TriMesh bent = rest;
+  for (Eigen::Index v = 0; v < bent.V.rows(); ++v) {
+    const double y = bent.V(v, 1);
+    bent.V(v, 0) += 0.3 * y * y;  // bend
+    bent.V(v, 2) *= 1.0 + 0.5 * y;  // taper
+  }
+  tree.Refit(bent.V);
+  const TriangleTree fresh(bent);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.9, 0.9);
+  for (int trial = 0; trial < 300; ++trial) {
+    const V3 p(u(rng), u(rng), u(rng));
+    const double d = tree.SignedDistance(p);
+    EXPECT_EQ(d, fresh.SignedDistance(p)) << p.transpose();
+    EXPECT_NEAR(tree.WindingNumber(p), d < 0 ? 1.0 : 0.0, 1e-9) << p.transpose();
+  }
+}
+
+TEST(TriangleTreeTest, RefitAllocatesNothing) {
+  TriangleTree tree(UvSphere(V3::Zero(), 0.5, 64, 32));
+  Vertices moved = UvSphere(V3::Zero(), 0.5, 64, 32).V * 1.1;
+  const long before = g_allocations.load();
+  tree.Refit(moved);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+}
+
 }  // namespace
 }  // namespace aura
