@@ -1,1 +1,3 @@
-# Benchmarks.
+aura_executable(aura-bench
+  SOURCES aura_bench.cc
+  DEPS aura_character aura_body CLI11::CLI11 TBB::tbb nlohmann_json::nlohmann_json)

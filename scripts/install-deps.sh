@@ -13,6 +13,7 @@ PACKAGES=(
   libtinygltf-dev nlohmann-json3-dev libcli11-dev
   tetgen libpng-dev
   assimp-testmodels
+  python3-grpcio python3-grpc-tools python3-protobuf
 )
 
 missing=()

@@ -1,3 +1,10 @@
+# The built-in cast, built once per suite run by the real program; tests declared NEEDS_CAST
+# load it from here instead of rebuilding it.
+set(AURA_TEST_CAST_DIR ${CMAKE_BINARY_DIR}/test-cast)
+add_test(NAME build_test_cast
+         COMMAND aura-build cast --out ${AURA_TEST_CAST_DIR} --summary ${AURA_TEST_CAST_DIR}/summary.json)
+set_tests_properties(build_test_cast PROPERTIES FIXTURES_SETUP test_cast TIMEOUT 900)
+
 add_subdirectory(skeleton)
 add_subdirectory(skinning)
 add_subdirectory(geometry)
@@ -5,6 +12,12 @@ add_subdirectory(body)
 add_subdirectory(aura)
 add_subdirectory(asset)
 add_subdirectory(io)
+add_subdirectory(character)
+add_subdirectory(collision)
+add_subdirectory(ik)
 add_subdirectory(tools)
 add_subdirectory(motion)
+add_subdirectory(metrics)
 add_subdirectory(render)
+add_subdirectory(server)
+add_subdirectory(retarget)

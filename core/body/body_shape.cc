@@ -58,8 +58,8 @@ std::vector<BodyShape> BuiltInCast() {
   cast.push_back({.name = "tall", .height_m = 1.95, .mass_kg = with_bmi(1.95, 23.5)});
   cast.push_back({.name = "short", .height_m = 1.50, .mass_kg = with_bmi(1.50, 22.5),
                   .female = 0.5});
-  cast.push_back({.name = "heavy", .height_m = 1.76, .mass_kg = with_bmi(1.76, 34),
-                  .shoulder_width = 1.1, .hip_width = 1.1});
+  cast.push_back({.name = "heavy", .height_m = 1.76, .mass_kg = with_bmi(1.76, 33.5),
+                  .shoulder_width = 1.2, .hip_width = 1.1});
   cast.push_back({.name = "thin", .height_m = 1.80, .mass_kg = with_bmi(1.80, 18.5),
                   .shoulder_width = 0.95, .hip_width = 0.95, .arm_length = 1.03,
                   .leg_length = 1.03});

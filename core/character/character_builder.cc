@@ -1,0 +1,129 @@
+#include "core/character/character_builder.h"
+
+#include <chrono>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "core/aura/aura_weights.h"
+#include "core/aura/body_parts.h"
+#include "core/aura/pose_sampler.h"
+#include "core/aura/template_aura.h"
+
+namespace aura {
+namespace {
+
+// Poses sampled to size the bounding cylinders (body_parts.h); a different seed is used by the
+// tests that check containment, so the cylinders are not only fitted to what they are tested on.
+constexpr int kCylinderPoses = 96;
+constexpr uint32_t kCylinderPoseSeed = 20180416;
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void Report(const ProgressFn& progress, std::string_view message) {
+  if (progress) progress(message);
+}
+
+// Fills weights, parts (unless given) and cylinders of a character whose aura.V is set.
+void CompleteAura(CharacterModel* m, const std::vector<uint8_t>* vertex_part,
+                  const std::vector<uint8_t>* tet_part, CharacterBuildTimes* times) {
+  auto start = std::chrono::steady_clock::now();
+  m->aura.weights = ComputeAuraWeights(m->aura.V, m->aura.T, m->aura.num_skin_vertices,
+                                       m->body.weights);
+  times->weights_s = SecondsSince(start);
+  start = std::chrono::steady_clock::now();
+  // Members take the template's part split so that a (tet, barycentric) point belongs to the
+  // same part in every character of the family.
+  m->aura.vertex_part = vertex_part ? *vertex_part : VertexParts(m->aura.weights);
+  m->aura.tet_part = tet_part ? *tet_part : TetParts(m->aura.T, m->aura.vertex_part);
+  m->cylinders = ComputePartCylinders(
+      m->body.skeleton, m->aura,
+      SamplePlausiblePoses(m->body.skeleton, kCylinderPoses, kCylinderPoseSeed));
+  times->parts_s = SecondsSince(start);
+}
+
+}  // namespace
+
+absl::StatusOr<std::shared_ptr<const FamilyTemplate>> BuildFamilyTemplate(
+    std::string family, Body template_body, const AuraOptions& options,
+    const ProgressFn& progress) {
+  if (std::string err = options.IsValid(); !err.empty()) {
+    return absl::InvalidArgumentError(absl::StrCat("aura options: ", err));
+  }
+  const auto start = std::chrono::steady_clock::now();
+  auto out = std::make_shared<FamilyTemplate>();
+  out->family = std::move(family);
+  CharacterModel& m = out->model;
+  m.body = std::move(template_body);
+  m.family = out->family;
+  m.aura_offset_m = options.offset_m;
+  try {
+    // Stage messages only when the stage changes, not for every fraction reported.
+    std::string last_stage;
+    m.aura = BuildTemplateAura(m.body.skin, options, [&](std::string_view stage, double) {
+      if (stage == last_stage) return;
+      last_stage = std::string(stage);
+      Report(progress, absl::StrCat("template aura: ", std::string(stage)));
+    });
+  } catch (const std::exception& e) {
+    return absl::InternalError(absl::StrCat("template aura of ", m.body.name, ": ", e.what()));
+  }
+  Report(progress, absl::StrFormat("template aura: %d vertices, %d tetrahedra",
+                                   m.aura.NumVertices(), m.aura.NumTets()));
+  CharacterBuildTimes times;
+  CompleteAura(&m, nullptr, nullptr, &times);
+  Report(progress, absl::StrFormat("template aura: weights %.2f s, parts and cylinders %.2f s",
+                                   times.weights_s, times.parts_s));
+  out->fitter = std::make_shared<const ArapFitter>(m.aura);
+  out->build_seconds = SecondsSince(start);
+  m.build_seconds = out->build_seconds;
+  return std::shared_ptr<const FamilyTemplate>(std::move(out));
+}
+
+std::shared_ptr<const FamilyTemplate> FamilyTemplateFromModel(const CharacterModel& template_model) {
+  auto out = std::make_shared<FamilyTemplate>();
+  out->family = template_model.family;
+  out->model = template_model;
+  out->fitter = std::make_shared<const ArapFitter>(out->model.aura);
+  out->build_seconds = template_model.build_seconds;
+  return out;
+}
+
+absl::StatusOr<CharacterModel> BuildCharacterModel(const FamilyTemplate& family, Body body,
+                                                   CharacterBuildTimes* times_out) {
+  const auto start = std::chrono::steady_clock::now();
+  const CharacterModel& tmpl = family.model;
+  if (body.skin.V.rows() != tmpl.body.skin.V.rows() || body.skin.F != tmpl.body.skin.F) {
+    return absl::FailedPreconditionError(absl::StrCat(
+        body.name, ": skin topology differs from the family template ", tmpl.body.name, " (",
+        body.skin.V.rows(), " vs ", tmpl.body.skin.V.rows(), " vertices, ", body.skin.F.rows(),
+        " vs ", tmpl.body.skin.F.rows(), " triangles, or different triangle lists)"));
+  }
+  CharacterModel m;
+  m.body = std::move(body);
+  m.family = family.family;
+  m.aura_offset_m = tmpl.aura_offset_m;
+  m.aura.T = tmpl.aura.T;
+  m.aura.num_skin_vertices = tmpl.aura.num_skin_vertices;
+  m.aura.outer_faces = tmpl.aura.outer_faces;
+  // Eq. (10) normalises by distances measured on the template, so that the same
+  // (tet, barycentric) point has the same weight in every character.
+  m.aura.rest_signed_distance = tmpl.aura.rest_signed_distance;
+
+  CharacterBuildTimes times;
+  auto fit_start = std::chrono::steady_clock::now();
+  ArapReport report;
+  if (std::string err = family.fitter->Fit(m.body.skin.V, ArapOptions{}, &m.aura.V, &report);
+      !err.empty()) {
+    return absl::InternalError(absl::StrCat(m.body.name, ": aura fit failed: ", err));
+  }
+  times.aura_fit_s = SecondsSince(fit_start);
+  CompleteAura(&m, &tmpl.aura.vertex_part, &tmpl.aura.tet_part, &times);
+  times.total_s = SecondsSince(start);
+  m.build_seconds = times.total_s;
+  if (times_out) *times_out = times;
+  return m;
+}
+
+}  // namespace aura

@@ -1,0 +1,50 @@
+// The offline stage (paper section 4): from bodies to character models. A family is one
+// template body with its template aura mesh; every member's aura is the template's deformed to
+// the member's skin, so all members correspond vertex by vertex.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string_view>
+
+#include "absl/status/statusor.h"
+#include "core/aura/arap_fit.h"
+#include "core/aura/aura_options.h"
+#include "core/character/character_model.h"
+
+namespace aura {
+
+// Progress messages for a person watching a long build ("template aura: tetgen ...").
+using ProgressFn = std::function<void(std::string_view)>;
+
+// Seconds spent in each step of one character's build.
+struct CharacterBuildTimes {
+  double aura_fit_s = 0;   // ARAP deformation of the template aura
+  double weights_s = 0;    // biharmonic aura weights
+  double parts_s = 0;      // body parts and bounding cylinders
+  double total_s = 0;
+};
+
+// Immutable once built; shared by every member's build (possibly from several threads).
+struct FamilyTemplate {
+  std::string family;
+  CharacterModel model;                       // the template character itself
+  std::shared_ptr<const ArapFitter> fitter;   // factorised on the template aura
+  double build_seconds = 0;                   // template aura + its weights and parts
+};
+
+// Builds the template aura mesh around `template_body` and the template character.
+absl::StatusOr<std::shared_ptr<const FamilyTemplate>> BuildFamilyTemplate(
+    std::string family, Body template_body, const AuraOptions& options,
+    const ProgressFn& progress = nullptr);
+
+// The family of an already built template character (e.g. loaded from its asset file): only
+// the ARAP factorisation is redone, so new members can be built without rebuilding the aura.
+std::shared_ptr<const FamilyTemplate> FamilyTemplateFromModel(const CharacterModel& template_model);
+
+// Builds one member: `body` must share the template's skin topology (same vertex count and
+// triangles) and skeleton; errors say what differs.
+absl::StatusOr<CharacterModel> BuildCharacterModel(const FamilyTemplate& family, Body body,
+                                                   CharacterBuildTimes* times = nullptr);
+
+}  // namespace aura

@@ -1,0 +1,52 @@
+// Per-character collision data derived once from a CharacterModel (paper section 5.1): which
+// tets and skin vertices belong to each of the 16 body parts, the AABB-tree topology of each
+// part's tets, and each part's largest rest signed distance (SD_max of paper eq. 10).
+//
+// This is model data in the Pinocchio sense: built at load, never changed, shared by every
+// stream through shared_ptr<const>. Each stream copies the trees into its PosedCharacter once
+// and only refits them per frame (posed_character.h). It lives beside CharacterModel rather
+// than inside it because only the collision area needs it.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "core/aura/body_parts.h"
+#include "core/character/character_model.h"
+#include "core/geometry/aabb_tree.h"
+
+namespace aura {
+
+struct CollisionPart {
+  // Indices into aura.T of the tets whose tet_part is this part (the sub-mesh), increasing.
+  std::vector<int> tets;
+  // Skin vertex indices (rows [0, num_skin_vertices) of aura.V) whose vertex_part is this
+  // part, increasing. These are what the part's inner cylinder bounds.
+  std::vector<int> skin_vertices;
+  // Tree over `tets` (item k = tets[k]) built on the rest pose, character frame. Only its
+  // topology matters at run time: posed copies are refitted (cheaper than rebuilding, see
+  // RefitVersusRebuild in tests/collision/posed_character_test.cc for the figures).
+  AabbTree rest_tree;
+  // max rest_signed_distance over the vertices of `tets`, metres (SD_max of eq. 10); 0 for a
+  // part without tets.
+  double max_signed_distance_m = 0;
+};
+
+struct CollisionModel {
+  std::array<CollisionPart, kNumBodyParts> parts;
+  int num_aura_vertices = 0;
+  int num_skin_vertices = 0;
+  int num_tets = 0;
+  // Largest part tet count, so workspaces can size per-part buffers.
+  int max_part_tets = 0;
+};
+
+using CollisionModelPtr = std::shared_ptr<const CollisionModel>;
+
+// Builds the part lists and rest trees of `model.aura` (V, T, num_skin_vertices,
+// rest_signed_distance, vertex_part and tet_part must be filled; asserts otherwise).
+// Allocates; call once per character at load.
+CollisionModelPtr BuildCollisionModel(const CharacterModel& model);
+
+}  // namespace aura

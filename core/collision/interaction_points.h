@@ -1,0 +1,81 @@
+// Source interaction points (paper section 5.1) and their targets (section 5.2, eq. 7): every
+// skin vertex of one character that lies inside a tet of the other's posed aura, with the tet,
+// its barycentric coordinates (eq. 6) and the weight of eq. (10) for the IK's E_s (eq. 9).
+//
+// Per frame: PoseCharacter both characters, then FindInteractionPoints. Both directions are
+// found (A's skin in B's aura, B's skin in A's aura). Each skin vertex gives at most one point
+// (narrow_phase.h's rule picks one tet over all candidate parts); skin vertices inside the
+// partner's skin (penetration) are in no aura tet and give none.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "core/character/character_model.h"
+#include "core/collision/broad_phase.h"
+#include "core/collision/narrow_phase.h"
+#include "core/collision/posed_character.h"
+
+namespace aura {
+
+struct InteractionPoint {
+  int skin_character = 0;  // 0: a skin vertex of `a` in b's aura; 1: of `b` in a's aura
+  int skin_vertex = 0;     // index into that character's skin (= its aura's first rows)
+  int aura_tet = 0;        // tet of the PARTNER's aura (row of aura.T; same in every member
+                           // of the family, which is what makes eq. 7 possible)
+  Eigen::Vector4d barycentric = Eigen::Vector4d::Zero();  // eq. (6), order of aura.T's row
+  int part = 0;  // body part (sub-mesh) of aura_tet in the partner's aura
+  // Eq. (10): w = (1 - S^2) / N_part, S = SD(t) / SD_max(part), SD(t) the barycentric
+  // interpolation of the partner's rest_signed_distance, SD_max the largest over the
+  // sub-mesh, N_part the number of points kept this frame in that sub-mesh. In [0, 1].
+  double weight = 0;
+};
+
+// Default capacity: the interaction points of a full embrace of two 7k-vertex skins stay
+// well below this (every skin vertex of both characters would be 14k).
+inline constexpr int kDefaultMaxInteractionPoints = 16384;
+
+struct CollisionStats {
+  double pose_s = 0;                // both PoseCharacter calls (FK + skinning + refit), as recorded
+  double broad_phase_s = 0;         // both directions
+  double narrow_phase_s = 0;        // both directions: tree queries + barycentric tests
+  double output_s = 0;              // compaction into `out` and the eq. (10) weights
+  std::array<int, 2> part_pairs{};  // per direction, pairs passing the broad phase
+  std::array<int, 2> candidate_vertices{};  // per direction, skin vertices queried
+  int num_points = 0;                       // points written to `out`
+  int dropped_points = 0;                   // points found beyond max_points (not written)
+};
+
+// Per-stream buffers of FindInteractionPoints; one per pair of characters being analysed.
+class CollisionWorkspace {
+ public:
+  explicit CollisionWorkspace(int max_points = kDefaultMaxInteractionPoints);
+  int max_points() const { return max_points_; }
+
+  // [d]: direction d, i.e. the skin of character d against the aura of the other.
+  std::array<PartPairs, 2> pairs;
+  // [d][v]: the hit of skin vertex v of character d; sized on the first frame.
+  std::array<std::vector<TetHit>, 2> hits;
+  CollisionStats stats;
+
+ private:
+  int max_points_;
+};
+
+// Fills `out` with the interaction points of the posed characters (pa, pb: PoseCharacter of
+// a, b this frame), direction 0 first, then by increasing skin vertex. Allocation-free after
+// the first frame: `out` is reserved to max_points once and never grows; points past that are
+// dropped from the end of that order (counted in stats.dropped_points), and N_part counts
+// only the points kept. `ws->stats` is overwritten.
+void FindInteractionPoints(const CharacterModel& a, const PosedCharacter& pa,
+                           const CharacterModel& b, const PosedCharacter& pb,
+                           CollisionWorkspace* ws, std::vector<InteractionPoint>* out);
+
+// Paper eq. (7): p_t = sum_k b_k x*_k, the point with the same tet and barycentric
+// coordinates in `partner_target`'s posed aura (metres, world frame). `topology`: the
+// partner's aura (any member of the family: only T is read).
+Eigen::Vector3d TargetInteractionPoint(const PosedCharacter& partner_target,
+                                       const AuraMesh& topology, const InteractionPoint& point);
+
+}  // namespace aura

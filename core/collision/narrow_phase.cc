@@ -1,0 +1,48 @@
+#include "core/collision/narrow_phase.h"
+
+#include "core/geometry/tetrahedron.h"
+
+namespace aura {
+namespace {
+
+// Half-size of the query box around a point, metres. Tree boxes are exact, so a point on a
+// tet's face is already in its box; the pad only covers points that the barycentric
+// tolerance accepts just outside the face (1e-9 of a >= 1 mm tet is < 1e-6 m).
+constexpr double kQueryPadM = 1e-6;
+
+}  // namespace
+
+bool BetterHit(const TetHit& candidate, const TetHit& best) {
+  if (!best.found()) return true;
+  const double c = candidate.barycentric.minCoeff(), b = best.barycentric.minCoeff();
+  if (c != b) return c > b;
+  return candidate.tet < best.tet;
+}
+
+void LocateInPart(const AuraMesh& aura, const PosedCharacter& aura_owner, int part,
+                  const Eigen::Vector3d& point_world, TetHit* best) {
+  const CollisionPart& cp = aura_owner.collision().parts[part];
+  const Vertices& X = aura_owner.aura_world;
+  const Eigen::AlignedBox3d query(point_world.array() - kQueryPadM,
+                                  point_world.array() + kQueryPadM);
+  aura_owner.part_trees[part].ForEachOverlapping(query, [&](int item) {
+    const int t = cp.tets[item];
+    TetHit hit;
+    hit.tet = t;
+    hit.barycentric =
+        Barycentric(point_world, X.row(aura.T(t, 0)).transpose(), X.row(aura.T(t, 1)).transpose(),
+                    X.row(aura.T(t, 2)).transpose(), X.row(aura.T(t, 3)).transpose());
+    if (ContainsPoint(hit.barycentric, kInsideTolerance) && BetterHit(hit, *best)) *best = hit;
+  });
+}
+
+TetHit LocateInParts(const AuraMesh& aura, const PosedCharacter& aura_owner, uint16_t part_mask,
+                     const Eigen::Vector3d& point_world) {
+  TetHit best;
+  for (int j = 0; j < kNumBodyParts; ++j) {
+    if (part_mask & (1u << j)) LocateInPart(aura, aura_owner, j, point_world, &best);
+  }
+  return best;
+}
+
+}  // namespace aura

@@ -1,0 +1,79 @@
+#include "core/ik/point_jacobian.h"
+
+
+namespace aura::ik {
+
+void CharacterKinematics::Update(const Skeleton& skeleton, const Pose& pose) {
+  ForwardKinematics(skeleton, pose, &joints);
+  ComputeSkinningTransforms(skeleton, joints, &world_from_rest);
+}
+
+void BlendedPoint::Add(int j, double w, const Eigen::Vector3d& rest) {
+  if (w == 0) return;
+  for (int i = 0; i < size; ++i) {
+    if (joint[i] == j) {
+      weight[i] += w;
+      weighted_rest[i] += w * rest;
+      return;
+    }
+  }
+  joint[size] = j;
+  weight[size] = w;
+  weighted_rest[size] = w * rest;
+  ++size;
+}
+
+Eigen::Vector3d BlendedPoint::Position(const CharacterKinematics& kin) const {
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  for (int i = 0; i < size; ++i) {
+    const Eigen::Affine3d& T = kin.world_from_rest[joint[i]];
+    x.noalias() += T.linear() * weighted_rest[i];
+    x += weight[i] * T.translation();
+  }
+  return x;
+}
+
+Eigen::Vector3d PointJacobian::AppendPoint(const BlendedPoint& point,
+                                           const CharacterKinematics& kin,
+                                           const CharacterColumns& cols, double scale,
+                                           SparseRow3* row) {
+  int num_touched = 0;
+  double total_weight = 0;
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  for (int i = 0; i < point.size; ++i) {
+    const Eigen::Affine3d& T = kin.world_from_rest[point.joint[i]];
+    const double w = point.weight[i];
+    const Eigen::Vector3d y = T.linear() * point.weighted_rest[i] + w * T.translation();
+    x += y;
+    total_weight += w;
+    for (int j = point.joint[i]; j >= 0; j = kJointParents[j]) {
+      if (!is_touched_[j]) {
+        is_touched_[j] = true;
+        touched_[num_touched++] = j;
+        c_[j].setZero();
+        s_[j] = 0;
+      }
+      c_[j] += y;
+      s_[j] += w;
+    }
+  }
+  for (int t = 0; t < num_touched; ++t) {
+    const int j = touched_[t];
+    is_touched_[j] = false;
+    if (cols.rotation[j] < 0) continue;
+    row->PushSkew(cols.rotation[j], -scale, c_[j] - s_[j] * kin.joints.world_position[j]);
+  }
+  if (cols.translation >= 0) row->PushIdentity(cols.translation, scale * total_weight);
+  return x;
+}
+
+void PointJacobian::AppendAxis(int frame_joint, const Eigen::Vector3d& axis,
+                               const CharacterKinematics& kin, const CharacterColumns& cols,
+                               double scale, SparseRow3* row) {
+  (void)kin;  // world-frame increments: the block does not depend on R_world_j
+  for (int j = frame_joint; j >= 0; j = kJointParents[j]) {
+    if (cols.rotation[j] >= 0) row->PushSkew(cols.rotation[j], -scale, axis);
+  }
+}
+
+}  // namespace aura::ik

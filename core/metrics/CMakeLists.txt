@@ -1,0 +1,13 @@
+# Quality measurements of a retargeting run (issue 3, section 6): plain functions over posed
+# skins and joint frames, plus the accumulator that writes the report JSON.
+aura_library(aura_metrics
+  SOURCES
+    posed_skin.cc
+    penetration.cc
+    contact_preservation.cc
+    skin_meter.cc
+    motion_quality.cc
+    interaction_error.cc
+    timing.cc
+    retarget_report.cc
+  DEPS aura_geometry aura_skinning aura_skeleton TBB::tbb nlohmann_json::nlohmann_json)

@@ -1,0 +1,44 @@
+// Options of a retargeting session (one two-person stream or batch run). Validate once with
+// Validate() when the session opens; the per-frame path never checks them again.
+#pragma once
+
+#include <string>
+
+#include "core/ik/ik_types.h"
+#include "core/retarget/foot_contact.h"
+
+namespace aura {
+
+enum class RetargetMethod {
+  kAura,       // the paper's method: all five energies (default)
+  kNoSpatial,  // the paper's ablation: Es off (lambda_s = 0)
+  kNaive,      // per-character retargeting: copy joint rotations (bone directions), scale the
+               // root by the leg-length ratio; no IK, no interaction
+};
+const char* RetargetMethodName(RetargetMethod method);
+bool ParseRetargetMethod(const std::string& name, RetargetMethod* method);
+
+struct SessionOptions {
+  RetargetMethod method = RetargetMethod::kAura;
+  // lambda of paper eq. (8), defaults (3.0, 1.0, 0.3, 0.5, 0.1); `smoothness` is the optional
+  // temporal term (|q - q_prev|^2), off by default.
+  ik::EnergyWeights weights;
+  // Paper section 6's temporal interpolation: the applied pose is slerp(q(t-1), q*(t), blend).
+  // 1 applies the solve as is.
+  double temporal_blend = 1.0;
+  // Levenberg-Marquardt iterations per frame (warm-started from the previous frame).
+  int max_iterations = 10;
+  // Source frame period, seconds (foot-contact speeds); e.g. 1/30.
+  double frame_time_s = 1.0 / 30.0;
+  FootContactThresholds foot_contact;
+  // Largest number of interaction points kept per frame (the rest are dropped and counted).
+  int max_interaction_points = 4096;
+  // Also pose the targets after the solve and measure |p_t,i - x_i| per point (the report's
+  // interaction error); costs one more skinning pass per frame.
+  bool measure_interaction_error = false;
+
+  // "" if usable, else what is wrong, naming the field.
+  std::string Validate() const;
+};
+
+}  // namespace aura

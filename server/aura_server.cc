@@ -1,0 +1,161 @@
+#include "server/aura_server.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <grpcpp/ext/proto_server_reflection_plugin.h>
+#include <grpcpp/health_check_service_interface.h>
+#include <spdlog/spdlog.h>
+
+#include "absl/strings/str_cat.h"
+
+namespace aura::server {
+namespace {
+
+absl::StatusOr<std::string> ReadFile(const std::string& path, absl::string_view what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return absl::NotFoundError(absl::StrCat("cannot read ", what, " ", path));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> MakeCredentials(
+    const ServerOptions& options, const BearerAuth& auth) {
+  if (options.tls_cert_file.empty()) return grpc::InsecureServerCredentials();
+  absl::StatusOr<std::string> cert = ReadFile(options.tls_cert_file, "--tls-cert");
+  if (!cert.ok()) return cert.status();
+  absl::StatusOr<std::string> key = ReadFile(options.tls_key_file, "--tls-key");
+  if (!key.ok()) return key.status();
+  grpc::SslServerCredentialsOptions ssl;
+  ssl.pem_key_cert_pairs.push_back({*key, *cert});
+  std::shared_ptr<grpc::ServerCredentials> creds = grpc::SslServerCredentials(ssl);
+  if (auth.enabled()) creds->SetAuthMetadataProcessor(auth.MakeProcessor());
+  return creds;
+}
+
+}  // namespace
+
+std::string ServerOptions::IsValid() const {
+  if (listen.empty() || listen.find(':') == std::string::npos) {
+    return absl::StrCat("--listen \"", listen, "\" is not HOST:PORT");
+  }
+  if (threads < 0 || threads > 256) return absl::StrCat("--threads ", threads, " not in [0, 256]");
+  if (max_streams < 1) return absl::StrCat("--max-streams ", max_streams, " must be >= 1");
+  if (max_message_bytes < 4096) {
+    return absl::StrCat("--max-message-bytes ", max_message_bytes, " must be >= 4096");
+  }
+  if (!(idle_timeout_s >= 0)) return "--idle-timeout-s must be >= 0";
+  if (!(shutdown_grace_s >= 0)) return "shutdown grace must be >= 0";
+  if (!(stats_interval_s >= 0)) return "--stats-interval-s must be >= 0";
+  if (tls_cert_file.empty() != tls_key_file.empty()) {
+    return "--tls-cert and --tls-key go together";
+  }
+  return "";
+}
+
+AuraServer::AuraServer(const ServerOptions& options,
+                       std::shared_ptr<const CharacterRegistry> registry,
+                       EngineFactory engine_factory, BearerAuth auth)
+    : options_(options),
+      auth_(std::move(auth)),
+      streams_(options.max_streams),
+      pool_(options.threads),
+      service_(StreamEnv{std::move(registry), std::move(engine_factory), &pool_, &stats_,
+                         &streams_, &auth_}) {}
+
+absl::StatusOr<std::unique_ptr<AuraServer>> AuraServer::Start(
+    const ServerOptions& options, std::shared_ptr<const CharacterRegistry> registry,
+    EngineFactory engine_factory) {
+  if (std::string why = options.IsValid(); !why.empty()) {
+    return absl::InvalidArgumentError(why);
+  }
+  absl::StatusOr<BearerAuth> auth = BearerAuth::FromTokenFile(options.auth_token_file);
+  if (!auth.ok()) return auth.status();
+  absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> creds =
+      MakeCredentials(options, *auth);
+  if (!creds.ok()) return creds.status();
+
+  std::unique_ptr<AuraServer> s(
+      new AuraServer(options, std::move(registry), std::move(engine_factory), *auth));
+  grpc::EnableDefaultHealthCheckService(true);
+  grpc::reflection::InitProtoReflectionServerBuilderPlugin();
+  grpc::ServerBuilder builder;
+  builder.AddListeningPort(options.listen, *creds, &s->port_);
+  builder.SetMaxReceiveMessageSize(options.max_message_bytes);
+  builder.RegisterService(&s->service_);
+  s->server_ = builder.BuildAndStart();
+  if (s->server_ == nullptr || s->port_ == 0) {
+    return absl::UnavailableError(absl::StrCat("cannot listen on ", options.listen,
+                                               " (address in use or not resolvable?)"));
+  }
+  s->server_->GetHealthCheckService()->SetServingStatus(true);
+  s->housekeeper_ = std::thread([p = s.get()] { p->Housekeep(); });
+  spdlog::info("aura-server: listening on port {} ({}, {}), {} solver threads, max {} streams",
+               s->port_, options.tls_cert_file.empty() ? "plain text" : "TLS",
+               s->auth_.enabled() ? "bearer-token auth" : "no auth", s->pool_.threads(),
+               options.max_streams);
+  return s;
+}
+
+AuraServer::~AuraServer() { Shutdown(); }
+
+void AuraServer::Housekeep() {
+  using Clock = std::chrono::steady_clock;
+  const auto idle = std::chrono::milliseconds(static_cast<int64_t>(options_.idle_timeout_s * 1e3));
+  const auto period = std::chrono::duration<double>(options_.stats_interval_s);
+  Clock::time_point next_stats = Clock::now() + std::chrono::duration_cast<Clock::duration>(period);
+  std::unique_lock lock(mu_);
+  while (!stopping_) {
+    // A coarse tick: idle timeouts are seconds, so 100 ms of slack is irrelevant.
+    wake_.wait_for(lock, std::chrono::milliseconds(100));
+    if (stopping_) break;
+    lock.unlock();
+    const Clock::time_point now = Clock::now();
+    if (idle.count() > 0) {
+      streams_.ForEach([&](LiveStream& s) { s.CheckIdle(now, idle); });
+    }
+    if (options_.stats_interval_s > 0 && now >= next_stats) {
+      next_stats = now + std::chrono::duration_cast<Clock::duration>(period);
+      stats_.EndPeriod();
+      const StatsSnapshot st = stats_.Snapshot();
+      spdlog::info("stats: {} streams open ({} total, {} rejected), {:.1f} frames/s, solve p50 "
+                   "{:.0f} us p99 {:.0f} us, {} frames processed, {} dropped",
+                   st.active_streams, st.streams_total, st.streams_rejected,
+                   st.frames_per_second, st.solve_p50_us, st.solve_p99_us,
+                   st.frames_processed, st.frames_dropped);
+    }
+    lock.lock();
+  }
+}
+
+void AuraServer::Shutdown() {
+  {
+    std::lock_guard lock(mu_);
+    if (shut_down_) return;
+    shut_down_ = true;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  spdlog::info("aura-server: shutting down ({} streams open, grace {} s)", streams_.size(),
+               options_.shutdown_grace_s);
+  if (server_ != nullptr) server_->GetHealthCheckService()->SetServingStatus(false);
+  streams_.BeginShutdown();
+  if (server_ != nullptr) {
+    // Returns when every call has ended, or cancels the rest at the deadline.
+    server_->Shutdown(std::chrono::system_clock::now() +
+                      std::chrono::duration_cast<std::chrono::system_clock::duration>(
+                          std::chrono::duration<double>(options_.shutdown_grace_s)));
+  }
+  {
+    std::lock_guard lock(mu_);
+    stopping_ = true;
+  }
+  wake_.notify_all();
+  if (housekeeper_.joinable()) housekeeper_.join();
+  pool_.Wait();
+  if (server_ != nullptr) server_->Wait();
+  spdlog::info("aura-server: stopped in {:.2f} s",
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
+}  // namespace aura::server

@@ -1,0 +1,165 @@
+#include "server/session_validation.h"
+
+#include <cmath>
+
+#include "absl/strings/str_cat.h"
+#include "server/frame_validation.h"
+
+namespace aura::server {
+namespace {
+
+absl::Status SessionError(absl::string_view field, absl::string_view what) {
+  return absl::InvalidArgumentError(absl::StrCat("session.", field, ": ", what));
+}
+
+absl::Status ResolveCharacter(const std::string& name, absl::string_view field,
+                              const CharacterRegistry& registry, CharacterModelPtr* out) {
+  if (name.empty()) return SessionError(field, "no character name given");
+  if (name.size() > kMaxNameBytes) {
+    return SessionError(field, absl::StrCat("name of ", name.size(), " bytes is longer than ",
+                                            kMaxNameBytes));
+  }
+  *out = registry.Find(name);
+  if (*out == nullptr) {
+    return absl::NotFoundError(absl::StrCat("session.", field, ": no character named \"", name,
+                                            "\" (ListCharacters gives the ", registry.size(),
+                                            " loaded)"));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status DecodeDescription(const v1::SourceSkeletonDescription& in, std::string field,
+                               SourceSkeletonSpec* out) {
+  const bool positions = in.rest_joint_positions_size() > 0;
+  const bool lengths = in.bone_lengths_m_size() > 0;
+  if (positions == lengths) {
+    return SessionError(field, "set exactly one of rest_joint_positions and bone_lengths_m");
+  }
+  if (lengths) {
+    if (in.bone_lengths_m_size() != kNumJoints) {
+      return SessionError(field + ".bone_lengths_m",
+                          absl::StrCat("has ", in.bone_lengths_m_size(), " values, expected ",
+                                       kNumJoints));
+    }
+    std::array<double, kNumJoints> l{};
+    for (int j = 0; j < kNumJoints; ++j) {
+      const double v = in.bone_lengths_m(j);
+      if (!std::isfinite(v) || v < 0 || v > 10) {
+        return SessionError(absl::StrCat(field, ".bone_lengths_m[", j, "]"),
+                            absl::StrCat(v, " m is not a bone length in [0, 10] m"));
+      }
+      l[j] = v;
+    }
+    out->layout = JointLayout::kCanonical52;
+    out->bone_lengths = l;
+    return absl::OkStatus();
+  }
+  if (!FromProto(in.layout(), &out->layout)) {
+    return SessionError(field + ".layout", "rest_joint_positions need a layout");
+  }
+  const int expected = JointCount(out->layout);
+  if (in.rest_joint_positions_size() != expected) {
+    return SessionError(field + ".rest_joint_positions",
+                        absl::StrCat("has ", in.rest_joint_positions_size(),
+                                     " positions, the layout has ", expected));
+  }
+  for (int i = 0; i < expected; ++i) {
+    const v1::Vec3& p = in.rest_joint_positions(i);
+    for (double v : {p.x(), p.y(), p.z()}) {
+      if (!std::isfinite(v) || std::abs(v) > 10) {
+        return SessionError(absl::StrCat(field, ".rest_joint_positions[", i, "]"),
+                            absl::StrCat(v, " is not a rest coordinate within +-10 m"));
+      }
+    }
+    out->rest_positions.emplace_back(p.x(), p.y(), p.z());
+  }
+  return absl::OkStatus();
+}
+
+absl::Status DecodeSource(const v1::SourceActor& in, std::string field,
+                          const CharacterRegistry& registry, SourceActorSpec* out) {
+  switch (in.source_case()) {
+    case v1::SourceActor::kCharacter:
+      return ResolveCharacter(in.character(), field + ".character", registry, &out->character);
+    case v1::SourceActor::kSkeleton:
+      out->skeleton.emplace();
+      return DecodeDescription(in.skeleton(), field + ".skeleton", &*out->skeleton);
+    default:
+      return SessionError(field, "set `character` or `skeleton`");
+  }
+}
+
+absl::Status DecodeWeight(bool has, double value, absl::string_view name, double* out) {
+  if (!has) return absl::OkStatus();  // keep the default
+  if (!std::isfinite(value) || value < 0 || value > 1e6) {
+    return SessionError(absl::StrCat("weights.", name),
+                        absl::StrCat(value, " is not a weight in [0, 1e6]"));
+  }
+  *out = value;
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::Status DecodeSession(const v1::SessionOpen& in, const CharacterRegistry& registry,
+                           SessionConfig* config, StreamPolicy* policy) {
+  *config = SessionConfig{};
+  if (absl::Status s = DecodeSource(in.source_a(), "source_a", registry, &config->sources[0]);
+      !s.ok()) {
+    return s;
+  }
+  if (absl::Status s = DecodeSource(in.source_b(), "source_b", registry, &config->sources[1]);
+      !s.ok()) {
+    return s;
+  }
+  if (absl::Status s = ResolveCharacter(in.target_a(), "target_a", registry, &config->targets[0]);
+      !s.ok()) {
+    return s;
+  }
+  if (absl::Status s = ResolveCharacter(in.target_b(), "target_b", registry, &config->targets[1]);
+      !s.ok()) {
+    return s;
+  }
+  const v1::EnergyWeights& w = in.weights();
+  SessionWeights& out = config->weights;
+  for (absl::Status s : {DecodeWeight(w.has_interaction(), w.interaction(), "interaction",
+                                      &out.interaction),
+                         DecodeWeight(w.has_direction(), w.direction(), "direction",
+                                      &out.direction),
+                         DecodeWeight(w.has_root(), w.root(), "root", &out.root),
+                         DecodeWeight(w.has_contact(), w.contact(), "contact", &out.contact),
+                         DecodeWeight(w.has_joint_angle(), w.joint_angle(), "joint_angle",
+                                      &out.joint_angle),
+                         DecodeWeight(w.has_smoothing(), w.smoothing(), "smoothing",
+                                      &out.smoothing)}) {
+    if (!s.ok()) return s;
+  }
+  if (in.label().size() > kMaxLabelBytes) {
+    return SessionError("label", absl::StrCat(in.label().size(), " bytes is longer than ",
+                                              kMaxLabelBytes));
+  }
+  config->label = in.label();
+
+  switch (in.overload_policy()) {
+    case v1::LATEST_ONLY:
+      if (in.queue_capacity() != 0) {
+        return SessionError("queue_capacity", "applies to the QUEUE policy only");
+      }
+      *policy = {StreamPolicy::Overload::kLatestOnly, 1};
+      return absl::OkStatus();
+    case v1::QUEUE: {
+      const uint32_t c = in.queue_capacity() == 0 ? kDefaultQueueCapacity : in.queue_capacity();
+      if (c > static_cast<uint32_t>(kMaxQueueCapacity)) {
+        return SessionError("queue_capacity", absl::StrCat(c, " is beyond the maximum of ",
+                                                           kMaxQueueCapacity));
+      }
+      *policy = {StreamPolicy::Overload::kQueue, static_cast<int>(c)};
+      return absl::OkStatus();
+    }
+    default:
+      return SessionError("overload_policy",
+                          absl::StrCat("unknown value ", in.overload_policy()));
+  }
+}
+
+}  // namespace aura::server

@@ -1,0 +1,29 @@
+// Validation of a Retarget stream's session message, once, when it opens (Ceres's
+// Options::IsValid style): character names resolved against the registry, weights checked,
+// the overload policy fixed. Errors name the field: INVALID_ARGUMENT for bad values,
+// NOT_FOUND for unknown characters.
+#pragma once
+
+#include "absl/status/status.h"
+#include "aura/v1/retarget_service.pb.h"
+#include "server/character_registry.h"
+#include "server/retarget_engine.h"
+
+namespace aura::server {
+
+// How a stream handles frames it cannot solve as fast as they arrive (pending_frames.h).
+struct StreamPolicy {
+  enum class Overload { kLatestOnly, kQueue };
+  Overload overload = Overload::kLatestOnly;
+  int queue_capacity = 1;  // frames that may wait; 1 under kLatestOnly
+};
+
+inline constexpr int kDefaultQueueCapacity = 64;
+inline constexpr int kMaxQueueCapacity = 1024;
+inline constexpr size_t kMaxLabelBytes = 128;
+inline constexpr size_t kMaxNameBytes = 256;
+
+absl::Status DecodeSession(const aura::v1::SessionOpen& in, const CharacterRegistry& registry,
+                           SessionConfig* config, StreamPolicy* policy);
+
+}  // namespace aura::server

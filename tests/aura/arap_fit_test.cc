@@ -1,0 +1,99 @@
+#include "core/aura/arap_fit.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "tests/aura/test_shapes.h"
+
+namespace aura {
+namespace {
+
+double MinSignedVolume(const Vertices& V, const Tetrahedra& T) {
+  double m = 1e300;
+  for (int t = 0; t < T.rows(); ++t) {
+    const Eigen::RowVector3d a = V.row(T(t, 0));
+    m = std::min(m, (V.row(T(t, 1)) - a).dot((V.row(T(t, 2)) - a).cross(V.row(T(t, 3)) - a)) / 6);
+  }
+  return m;
+}
+
+class ArapFitTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    shell_ = new AuraMesh(testing::ShellMesh(testing::Icosphere(0.2, 3),
+                                             testing::Icosphere(0.32, 2), Eigen::Vector3d::Zero()));
+  }
+  static void TearDownTestSuite() { delete shell_; }
+  static AuraMesh* shell_;
+};
+AuraMesh* ArapFitTest::shell_ = nullptr;
+
+TEST_F(ArapFitTest, UnchangedSkinLeavesTheAuraUnchanged) {
+  const ArapFitter fitter(*shell_);
+  Vertices out;
+  ASSERT_EQ(fitter.Fit(shell_->V.topRows(shell_->num_skin_vertices), {}, &out), "");
+  EXPECT_LT((out - shell_->V).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST_F(ArapFitTest, RigidlyMovedSkinMovesTheWholeAuraRigidly) {
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, -0.5).normalized()).toRotationMatrix();
+  const Eigen::RowVector3d t(0.3, -1.2, 2.0);
+  const Vertices rigid = (shell_->V * R.transpose()).rowwise() + t;
+  ArapOptions opt;
+  opt.tolerance_m = 1e-7;
+  opt.max_iterations = 300;
+  Vertices out;
+  ArapReport rep;
+  ASSERT_EQ(ArapFitter(*shell_).Fit(rigid.topRows(shell_->num_skin_vertices), opt, &out, &rep),
+            "");
+  EXPECT_TRUE(out.topRows(shell_->num_skin_vertices) == rigid.topRows(shell_->num_skin_vertices));
+  // Known answer: the rigid motion itself has zero ARAP energy.
+  EXPECT_LT((out - rigid).rowwise().norm().maxCoeff(), 1e-4) << rep.iterations << " iterations";
+}
+
+TEST_F(ArapFitTest, ScaledAndStretchedSkinsGiveNoInvertedTets) {
+  const ArapFitter fitter(*shell_);
+  const int ns = shell_->num_skin_vertices;
+  for (const Eigen::Vector3d& scale : {Eigen::Vector3d(1.3, 1.3, 1.3), Eigen::Vector3d(0.75, 0.75, 0.75),
+                                       Eigen::Vector3d(1.4, 0.8, 1.0)}) {
+    const Vertices skin = shell_->V.topRows(ns) * scale.asDiagonal();
+    Vertices out;
+    ArapReport rep;
+    ASSERT_EQ(fitter.Fit(skin, {}, &out, &rep), "") << scale.transpose();
+    EXPECT_GT(rep.min_signed_volume_m3, 1e-10);
+    EXPECT_GT(MinSignedVolume(out, shell_->T), 1e-10);
+    EXPECT_TRUE(out.topRows(ns) == skin);
+    // The outer surface follows the skin and the shell keeps roughly its 0.12 m thickness
+    // (ARAP resists the scale; tangential stretch thins it a little, compression thickens).
+    if (scale.x() == scale.y()) {
+      for (int v = ns; v < ns + 50; ++v) {
+        const double thickness = out.row(v).norm() - 0.2 * scale.x();
+        EXPECT_GT(thickness, 0.08) << scale.x();
+        EXPECT_LT(thickness, 0.16) << scale.x();
+      }
+    }
+  }
+}
+
+TEST_F(ArapFitTest, WrongSkinSizeIsAnError) {
+  Vertices out;
+  EXPECT_NE(ArapFitter(*shell_).Fit(Vertices::Zero(3, 3), {}, &out), "");
+  EXPECT_THROW(FitAuraToSkin(*shell_, Vertices::Zero(3, 3)), std::runtime_error);
+}
+
+TEST_F(ArapFitTest, CollapsedSkinIsReportedNotReturned) {
+  // Squashing the skin to a plane cannot give positive volumes next to it.
+  const int ns = shell_->num_skin_vertices;
+  const Vertices flat = shell_->V.topRows(ns) * Eigen::Vector3d(1, 1, 0).asDiagonal();
+  ArapOptions opt;
+  opt.max_repair_rounds = 1;
+  opt.max_iterations = 10;
+  Vertices out;
+  const std::string err = ArapFitter(*shell_).Fit(flat, opt, &out);
+  EXPECT_NE(err.find("volume bound"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace aura

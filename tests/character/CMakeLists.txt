@@ -1,0 +1,1 @@
+aura_test(character_test SOURCES character_codec_test.cc DEPS aura_character)

@@ -1,0 +1,184 @@
+// Every analytic Jacobian of the IK energies against central finite differences of the same
+// weighted residuals, through the increments of ik_variables.h (R <- R Exp(delta)).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+
+#include "core/ik/ik_variables.h"
+#include "core/ik/two_character_ik.h"
+#include "tests/ik/test_character.h"
+
+namespace aura::ik {
+namespace {
+
+using testing::MakeTestCharacter;
+using testing::TestCharacter;
+
+struct Fixture {
+  TestCharacter a = MakeTestCharacter(1.0);
+  TestCharacter b = MakeTestCharacter(0.85);
+  std::array<Pose, 2> poses;
+  std::array<CharacterTargets, 2> targets;
+  std::array<Pose, 2> previous;
+
+  Fixture() {
+    std::mt19937 rng(7);
+    poses = {testing::RandomPose(&rng, {0, 0.95, 0}, 0.6),
+             testing::RandomPose(&rng, {0.3, 0.8, 0.4}, 0.6)};
+    const std::array<Pose, 2> source = {testing::RandomPose(&rng, {0, 0.9, 0}, 0.6),
+                                        testing::RandomPose(&rng, {0.3, 0.85, 0.4}, 0.6)};
+    previous = {testing::RandomPose(&rng, {0, 0.95, 0}, 0.6),
+                testing::RandomPose(&rng, {0.3, 0.8, 0.4}, 0.6)};
+    const DirectionOptions options;
+    targets = {testing::TargetsFromPose(a.skeleton, source[0], options),
+               testing::TargetsFromPose(b.skeleton, source[1], options)};
+  }
+};
+
+// Max |J_analytic - J_fd| / max(1, max |J|) for the energy selected by `weights`.
+double JacobianError(Fixture& f, const EnergyWeights& weights,
+                     std::span<const InteractionConstraint> constraints,
+                     IkOptions options = {}) {
+  options.weights = weights;
+  TwoCharacterIk ik(f.a.View(), f.b.View(), options);
+  JacobianRecorder analytic;
+  ik.Evaluate(constraints, f.targets, f.poses, &f.previous, true, &analytic);
+  const int n = ik.num_parameters();
+  const int m = static_cast<int>(analytic.residuals.size());
+  EXPECT_GT(m, 0);
+  Eigen::MatrixXd J(m, n), J_fd(m, n);
+  for (int i = 0; i < m; ++i) J.row(i) = analytic.rows[i];
+  const double h = 1e-6;
+  for (int k = 0; k < n; ++k) {
+    Eigen::VectorXd delta = Eigen::VectorXd::Zero(n);
+    std::array<Pose, 2> plus = f.poses, minus = f.poses;
+    delta(k) = h;
+    ApplyIncrement(ik.layout(), delta, &plus);
+    delta(k) = -h;
+    ApplyIncrement(ik.layout(), delta, &minus);
+    JacobianRecorder rp, rm;
+    ik.Evaluate(constraints, f.targets, plus, &f.previous, true, &rp);
+    ik.Evaluate(constraints, f.targets, minus, &f.previous, true, &rm);
+    for (int i = 0; i < m; ++i) J_fd(i, k) = (rp.residuals[i] - rm.residuals[i]) / (2 * h);
+  }
+  const double scale = J.cwiseAbs().maxCoeff();
+  EXPECT_GT(scale, 1e-3);  // a non-trivial Jacobian
+  const double error = (J - J_fd).cwiseAbs().maxCoeff() / std::max(1.0, scale);
+  std::printf("  %d residuals x %d unknowns, max |J| %.3g, relative error %.2e\n", m, n, scale,
+              error);
+  return error;
+}
+
+EnergyWeights Only(double EnergyWeights::*member) {
+  EnergyWeights w{0, 0, 0, 0, 0, 0};
+  w.*member = 1.0;
+  return w;
+}
+
+TEST(IkJacobian, InteractionAcrossCharactersWithSeveralInfluences) {
+  Fixture f;
+  std::vector<InteractionConstraint> c(2);
+  // x on A (3 influences: vertex k = 2 of its bone), p in B's aura, and the reverse.
+  c[0] = {0, f.a.first_vertex_of_bone[kLeftElbow] + 2, f.b.first_tet_of_bone[kSpine3] + 1,
+          Eigen::Vector4d(0.1, 0.2, 0.3, 0.4), 0.7};
+  c[1] = {1, f.b.first_vertex_of_bone[kRightKnee] + 3, f.a.first_tet_of_bone[kLeftHip],
+          Eigen::Vector4d(0.4, 0.3, 0.2, 0.1), 1.3};
+  EXPECT_LT(JacobianError(f, Only(&EnergyWeights::interaction), c), 1e-6);
+}
+
+TEST(IkJacobian, InteractionDeepInTheFingerChains) {
+  Fixture f;
+  std::vector<InteractionConstraint> c(2);
+  c[0] = {0, f.a.first_vertex_of_bone[kLeftIndex3] + 2, f.b.first_tet_of_bone[kRightThumb3] + 2,
+          Eigen::Vector4d(0.25, 0.25, 0.25, 0.25), 1.0};
+  c[1] = {1, f.b.first_vertex_of_bone[kRightPinky2] + 1, f.a.first_tet_of_bone[kLeftRing3] + 3,
+          Eigen::Vector4d(0.7, 0.1, 0.1, 0.1), 1.0};
+  EXPECT_LT(JacobianError(f, Only(&EnergyWeights::interaction), c), 1e-6);
+}
+
+TEST(IkJacobian, InteractionManyRandomConstraints) {
+  Fixture f;
+  std::mt19937 rng(3);
+  const auto c = testing::RandomConstraints(f.a, f.b, 40, &rng);
+  EXPECT_LT(JacobianError(f, Only(&EnergyWeights::interaction), c), 1e-6);
+}
+
+TEST(IkJacobian, Direction) {
+  Fixture f;
+  EXPECT_LT(JacobianError(f, Only(&EnergyWeights::direction), {}), 1e-6);
+}
+
+TEST(IkJacobian, Root) {
+  Fixture f;
+  EXPECT_LT(JacobianError(f, Only(&EnergyWeights::root), {}), 1e-6);
+}
+
+TEST(IkJacobian, ContactIncludingAFingertipTarget) {
+  Fixture f;
+  f.targets[1].positions[f.targets[1].num_positions++] =
+      PositionTarget{kRightMiddle3, Eigen::Vector3d(0.5, 1.2, 0.3), 0.5};
+  EXPECT_LT(JacobianError(f, Only(&EnergyWeights::contact), {}), 1e-6);
+}
+
+TEST(IkJacobian, JointAngle) {
+  Fixture f;
+  EXPECT_LT(JacobianError(f, Only(&EnergyWeights::joint_angle), {}), 1e-6);
+}
+
+TEST(IkJacobian, JointAngleNearTheTarget) {
+  Fixture f;  // Small-angle branch of Jr^-1: target a hair away from the pose.
+  for (int c = 0; c < 2; ++c) {
+    f.targets[c].joint_angles = f.poses[c];
+    f.targets[c].joint_angles.local_rotations[5] =
+        f.poses[c].local_rotations[5] * Eigen::Quaterniond(Eigen::AngleAxisd(1e-5, Eigen::Vector3d::UnitX()));
+  }
+  EXPECT_LT(JacobianError(f, Only(&EnergyWeights::joint_angle), {}), 1e-6);
+}
+
+TEST(IkJacobian, Smoothness) {
+  Fixture f;
+  EXPECT_LT(JacobianError(f, Only(&EnergyWeights::smoothness), {}), 1e-6);
+}
+
+TEST(IkJacobian, AllEnergiesWithFrozenJoints) {
+  Fixture f;
+  std::mt19937 rng(5);
+  const auto c = testing::RandomConstraints(f.a, f.b, 10, &rng);
+  IkOptions options;
+  for (int j = kLeftIndex1; j < kNumJoints; ++j) options.optimize_joint[0][j] = false;
+  options.optimize_root_translation[1] = false;
+  EXPECT_EQ(TwoCharacterIk(f.a.View(), f.b.View(), options).num_parameters(),
+            3 + 3 * 22 + 3 * 52);
+  EXPECT_LT(JacobianError(f, EnergyWeights{1, 1, 1, 1, 1, 1}, c, options), 1e-6);
+}
+
+// The assembled normal equations (block-structured products, world-to-local mapping in
+// Finish) equal J^T J and J^T r of the dense recorded Jacobian.
+TEST(IkJacobian, NormalEquationsEqualDenseProducts) {
+  Fixture f;
+  std::mt19937 rng(8);
+  const auto c = testing::RandomConstraints(f.a, f.b, 30, &rng);
+  IkOptions options;
+  options.weights = EnergyWeights{3, 1, 0.3, 0.5, 0.1, 0.2};
+  options.optimize_joint[1][kHead] = false;  // a hole in the layout
+  TwoCharacterIk ik(f.a.View(), f.b.View(), options);
+  JacobianRecorder rec;
+  const EnergyCosts e = ik.Evaluate(c, f.targets, f.poses, &f.previous, true, &rec);
+  const int n = ik.num_parameters(), m = static_cast<int>(rec.residuals.size());
+  Eigen::MatrixXd J(m, n);
+  Eigen::VectorXd r(m);
+  for (int i = 0; i < m; ++i) {
+    J.row(i) = rec.rows[i];
+    r(i) = rec.residuals[i];
+  }
+  const Eigen::MatrixXd JtJ = J.transpose() * J;
+  const Eigen::MatrixXd H = ik.normal_equations().H;
+  const Eigen::MatrixXd diff = (JtJ - H).triangularView<Eigen::Lower>();
+  EXPECT_LT(diff.cwiseAbs().maxCoeff(), 1e-12 * std::max(1.0, JtJ.cwiseAbs().maxCoeff()));
+  EXPECT_LT((J.transpose() * r - ik.normal_equations().g).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_NEAR(r.squaredNorm(), e.Total(), 1e-12 * e.Total());
+}
+
+}  // namespace
+}  // namespace aura::ik

@@ -1,0 +1,1 @@
+aura_test(retarget_test SOURCES retarget_session_test.cc DEPS aura_retarget NEEDS_CAST)

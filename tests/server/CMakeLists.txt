@@ -1,0 +1,7 @@
+# Server tests: validation units, and an in-process server on 127.0.0.1:0 driven through the
+# generated stubs with the echo engine (a test double that lives here only).
+aura_test(aura_server_test
+  SOURCES test_server.cc frame_validation_test.cc session_validation_test.cc
+          pending_frames_test.cc server_protocol_test.cc server_limits_test.cc
+          server_auth_test.cc server_lifecycle_test.cc
+  DEPS aura_server)

@@ -1,0 +1,125 @@
+// The session message is validated once, when the stream opens; errors name the field.
+#include "server/session_validation.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "tests/server/test_server.h"
+
+namespace aura::server {
+namespace {
+
+using testing::SessionRequest;
+
+absl::Status Decode(const v1::SessionOpen& s, SessionConfig* config = nullptr,
+                    StreamPolicy* policy = nullptr) {
+  static const auto registry = testing::FakeRegistry();
+  SessionConfig c;
+  StreamPolicy p;
+  return DecodeSession(s, *registry, config ? config : &c, policy ? policy : &p);
+}
+
+void Expect(const v1::SessionOpen& s, absl::StatusCode code, const std::string& fragment) {
+  absl::Status st = Decode(s);
+  EXPECT_EQ(st.code(), code) << st;
+  EXPECT_NE(std::string(st.message()).find(fragment), std::string::npos) << st.message();
+}
+
+TEST(SessionValidation, AcceptsAndAppliesDefaults) {
+  SessionConfig c;
+  StreamPolicy p;
+  ASSERT_TRUE(Decode(SessionRequest().session(), &c, &p).ok());
+  EXPECT_EQ(c.targets[0]->body.name, "alice");
+  EXPECT_EQ(c.targets[1]->body.name, "bob");
+  EXPECT_EQ(c.sources[0].character->body.name, "alice");
+  EXPECT_EQ(c.weights.interaction, 3.0);
+  EXPECT_EQ(c.weights.direction, 1.0);
+  EXPECT_EQ(c.weights.root, 0.3);
+  EXPECT_EQ(c.weights.contact, 0.5);
+  EXPECT_EQ(c.weights.joint_angle, 0.1);
+  EXPECT_EQ(c.weights.smoothing, 0.0);
+  EXPECT_EQ(p.overload, StreamPolicy::Overload::kLatestOnly);
+  EXPECT_EQ(p.queue_capacity, 1);
+}
+
+TEST(SessionValidation, QueuePolicyCapacity) {
+  StreamPolicy p;
+  ASSERT_TRUE(Decode(SessionRequest("alice", "bob", v1::QUEUE).session(), nullptr, &p).ok());
+  EXPECT_EQ(p.queue_capacity, kDefaultQueueCapacity);
+  Expect(SessionRequest("alice", "bob", v1::QUEUE, 5000).session(),
+         absl::StatusCode::kInvalidArgument, "session.queue_capacity: 5000 is beyond");
+  Expect(SessionRequest("alice", "bob", v1::LATEST_ONLY, 8).session(),
+         absl::StatusCode::kInvalidArgument, "queue_capacity: applies to the QUEUE policy");
+  v1::SessionOpen s = SessionRequest().session();
+  s.set_overload_policy(static_cast<v1::OverloadPolicy>(7));
+  Expect(s, absl::StatusCode::kInvalidArgument, "session.overload_policy: unknown value 7");
+}
+
+TEST(SessionValidation, UnknownCharactersAreNotFound) {
+  Expect(SessionRequest("carol", "bob").session(), absl::StatusCode::kNotFound,
+         "session.target_a: no character named \"carol\"");
+  v1::SessionOpen s = SessionRequest().session();
+  s.mutable_source_b()->set_character("dave");
+  Expect(s, absl::StatusCode::kNotFound, "session.source_b.character: no character named");
+}
+
+TEST(SessionValidation, MissingNamesAndSources) {
+  Expect(SessionRequest("alice", "").session(), absl::StatusCode::kInvalidArgument,
+         "session.target_b: no character name given");
+  v1::SessionOpen s = SessionRequest().session();
+  s.clear_source_a();
+  Expect(s, absl::StatusCode::kInvalidArgument, "session.source_a: set `character` or");
+  Expect(SessionRequest(std::string(1000, 'x'), "bob").session(),
+         absl::StatusCode::kInvalidArgument, "name of 1000 bytes");
+}
+
+TEST(SessionValidation, WeightsMustBeFiniteAndNonNegative) {
+  v1::SessionOpen s = SessionRequest().session();
+  s.mutable_weights()->set_direction(-1);
+  Expect(s, absl::StatusCode::kInvalidArgument, "session.weights.direction: -1 is not a weight");
+  s = SessionRequest().session();
+  s.mutable_weights()->set_smoothing(std::nan(""));
+  Expect(s, absl::StatusCode::kInvalidArgument, "session.weights.smoothing: nan");
+  s = SessionRequest().session();
+  s.mutable_weights()->set_interaction(0);  // explicit zero is a choice, not "unset"
+  SessionConfig c;
+  ASSERT_TRUE(Decode(s, &c).ok());
+  EXPECT_EQ(c.weights.interaction, 0);
+}
+
+TEST(SessionValidation, SkeletonDescriptions) {
+  v1::SessionOpen s = SessionRequest().session();
+  v1::SourceSkeletonDescription* d = s.mutable_source_a()->mutable_skeleton();
+  Expect(s, absl::StatusCode::kInvalidArgument,
+         "session.source_a.skeleton: set exactly one of rest_joint_positions and bone_lengths_m");
+  for (int j = 0; j < 51; ++j) d->add_bone_lengths_m(0.1);
+  Expect(s, absl::StatusCode::kInvalidArgument, "skeleton.bone_lengths_m: has 51 values");
+  d->add_bone_lengths_m(-0.1);
+  Expect(s, absl::StatusCode::kInvalidArgument, "skeleton.bone_lengths_m[51]: -0.1 m");
+  d->set_bone_lengths_m(51, 0.1);
+  SessionConfig c;
+  ASSERT_TRUE(Decode(s, &c).ok());
+  ASSERT_TRUE(c.sources[0].skeleton && c.sources[0].skeleton->bone_lengths);
+
+  d->clear_bone_lengths_m();
+  for (int i = 0; i < 32; ++i) d->add_rest_joint_positions()->set_y(0.05 * i);
+  Expect(s, absl::StatusCode::kInvalidArgument, "skeleton.layout: rest_joint_positions need");
+  d->set_layout(v1::AZURE_KINECT_32);
+  ASSERT_TRUE(Decode(s, &c).ok());
+  EXPECT_EQ(c.sources[0].skeleton->rest_positions.size(), 32u);
+  d->set_layout(v1::KINECT_V2_25);
+  Expect(s, absl::StatusCode::kInvalidArgument, "rest_joint_positions: has 32 positions");
+  d->set_layout(v1::AZURE_KINECT_32);
+  d->mutable_rest_joint_positions(4)->set_z(std::nan(""));
+  Expect(s, absl::StatusCode::kInvalidArgument, "skeleton.rest_joint_positions[4]: nan");
+}
+
+TEST(SessionValidation, LabelLength) {
+  v1::SessionOpen s = SessionRequest().session();
+  s.set_label(std::string(200, 'l'));
+  Expect(s, absl::StatusCode::kInvalidArgument, "session.label: 200 bytes");
+}
+
+}  // namespace
+}  // namespace aura::server

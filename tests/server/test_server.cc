@@ -1,0 +1,88 @@
+#include "tests/server/test_server.h"
+
+#include <cstdlib>
+
+namespace aura::server::testing {
+
+std::shared_ptr<const CharacterRegistry> FakeRegistry() {
+  std::vector<CharacterModelPtr> models;
+  for (const char* name : {"bob", "alice"}) {
+    auto m = std::make_shared<CharacterModel>();
+    m->body.name = name;
+    m->family = "test";
+    for (int j = 0; j < kNumJoints; ++j) {
+      m->body.skeleton.rest_positions.row(j) = Eigen::RowVector3d(0, 0.02 * j, 0);
+    }
+    models.push_back(std::move(m));
+  }
+  auto registry = CharacterRegistry::FromModels(std::move(models));
+  if (!registry.ok()) std::abort();
+  return *registry;
+}
+
+ServerOptions TestOptions() {
+  ServerOptions o;
+  o.listen = "127.0.0.1:0";
+  o.threads = 2;
+  o.stats_interval_s = 0;
+  o.shutdown_grace_s = 2;
+  o.idle_timeout_s = 0;
+  return o;
+}
+
+TestServer::TestServer(ServerOptions options, std::chrono::milliseconds delay,
+                       EngineFactory factory) {
+  if (!factory) factory = EchoEngineFactoryForTests(delay, counters_);
+  auto server = AuraServer::Start(options, FakeRegistry(), std::move(factory));
+  if (!server.ok()) std::abort();
+  server_ = *std::move(server);
+  channel_ = grpc::CreateChannel("127.0.0.1:" + std::to_string(server_->port()),
+                                 grpc::InsecureChannelCredentials());
+}
+
+std::unique_ptr<v1::Retargeter::Stub> TestServer::Stub() const {
+  return v1::Retargeter::NewStub(channel_);
+}
+
+v1::RetargetRequest SessionRequest(const std::string& target_a, const std::string& target_b,
+                                   v1::OverloadPolicy policy, uint32_t queue_capacity) {
+  v1::RetargetRequest r;
+  v1::SessionOpen* s = r.mutable_session();
+  s->mutable_source_a()->set_character("alice");
+  s->mutable_source_b()->set_character("bob");
+  s->set_target_a(target_a);
+  s->set_target_b(target_b);
+  s->set_overload_policy(policy);
+  s->set_queue_capacity(queue_capacity);
+  s->set_label("test");
+  return r;
+}
+
+v1::SourceFrame ValidFrame(uint64_t frame_number) {
+  v1::SourceFrame f;
+  f.set_frame_number(frame_number);
+  f.set_capture_time_us(static_cast<int64_t>(frame_number) * 16667);
+  for (int p = 0; p < 2; ++p) {
+    v1::SourcePose* pose = p == 0 ? f.mutable_source_a() : f.mutable_source_b();
+    pose->mutable_root_position()->set_x(p == 0 ? -0.5 : 0.5);
+    pose->mutable_root_position()->set_y(0.9);
+    for (int j = 0; j < kNumJoints; ++j) pose->add_rotations()->set_w(1);
+  }
+  return f;
+}
+
+v1::RetargetRequest FrameRequest(uint64_t frame_number) {
+  v1::RetargetRequest r;
+  *r.mutable_frame() = ValidFrame(frame_number);
+  return r;
+}
+
+std::unique_ptr<grpc::ClientContext> Context(std::chrono::milliseconds deadline,
+                                             const std::string& token) {
+  auto ctx = std::make_unique<grpc::ClientContext>();
+  ctx->set_deadline(std::chrono::system_clock::now() + deadline);
+  if (!token.empty()) ctx->AddMetadata("authorization", "Bearer " + token);
+  return ctx;
+}
+
+}  // namespace aura::server::testing

@@ -1,0 +1,54 @@
+// An in-process aura server on a free loopback port (127.0.0.1:0) with the echo test double,
+// plus request builders shared by the server tests.
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <string>
+
+#include <grpcpp/grpcpp.h>
+
+#include "aura/v1/retarget_service.grpc.pb.h"
+#include "server/aura_server.h"
+#include "tests/server/echo_engine_for_tests.h"
+
+namespace aura::server::testing {
+
+// Two fake characters, "alice" and "bob": a named body with a simple rest skeleton and no
+// meshes (the echo engine needs nothing else).
+std::shared_ptr<const CharacterRegistry> FakeRegistry();
+
+// Options every test starts from: loopback port 0, 2 threads, no stats line, short grace.
+ServerOptions TestOptions();
+
+class TestServer {
+ public:
+  explicit TestServer(ServerOptions options = TestOptions(),
+                      std::chrono::milliseconds delay = std::chrono::milliseconds(0),
+                      EngineFactory factory = nullptr);
+  AuraServer& server() { return *server_; }
+  int port() const { return server_->port(); }
+  std::shared_ptr<grpc::Channel> Channel() const { return channel_; }
+  std::unique_ptr<aura::v1::Retargeter::Stub> Stub() const;
+  EchoCounters& counters() { return *counters_; }
+
+ private:
+  std::shared_ptr<EchoCounters> counters_ = std::make_shared<EchoCounters>();
+  std::unique_ptr<AuraServer> server_;
+  std::shared_ptr<grpc::Channel> channel_;
+};
+
+aura::v1::RetargetRequest SessionRequest(const std::string& target_a = "alice",
+                                         const std::string& target_b = "bob",
+                                         aura::v1::OverloadPolicy policy = aura::v1::LATEST_ONLY,
+                                         uint32_t queue_capacity = 0);
+// A valid frame: both people at rest (identity rotations), roots 1 m apart.
+aura::v1::RetargetRequest FrameRequest(uint64_t frame_number);
+aura::v1::SourceFrame ValidFrame(uint64_t frame_number);
+
+// A client context with a deadline (tests never hang) and an optional bearer token.
+std::unique_ptr<grpc::ClientContext> Context(
+    std::chrono::milliseconds deadline = std::chrono::seconds(20),
+    const std::string& token = "");
+
+}  // namespace aura::server::testing
