@@ -19,11 +19,18 @@ ik::IkCharacter IkCharacterOf(const CharacterModel& m) {
                          m.aura.V,        m.aura.T,      m.aura.weights};
 }
 
+bool IsFingerJoint(int joint) { return joint >= kLeftIndex1; }
+
 ik::IkOptions IkOptionsFor(const SessionOptions& options) {
   ik::IkOptions ik;
   ik.weights = options.weights;
   if (options.method == RetargetMethod::kNoSpatial) ik.weights.interaction = 0;
   ik.lm.max_iterations = options.max_iterations;
+  if (!options.solve_fingers) {
+    for (auto& character : ik.optimize_joint) {
+      for (int j = 0; j < kNumJoints; ++j) character[j] = !IsFingerJoint(j);
+    }
+  }
   return ik;
 }
 
@@ -163,9 +170,25 @@ const FrameResult& RetargetSession::Process(const std::array<Pose, 2>& source_po
     BuildTargets(source_poses);
     constraints_.clear();
     if (options_.method == RetargetMethod::kAura) {
-      for (const InteractionPoint& p : points_) {
+      // An evenly spaced subset when there are too many (session_options.h): points come
+      // grouped by direction and vertex, so a stride keeps every region represented.
+      const int n = static_cast<int>(points_.size());
+      const int cap = options_.max_ik_constraints;
+      const int stride = cap > 0 && n > cap ? (n + cap - 1) / cap : 1;
+      const double scale = static_cast<double>(stride);
+      for (int i = 0; i < n; i += stride) {
+        const InteractionPoint& p = points_[i];
         constraints_.push_back(ik::InteractionConstraint{p.skin_character, p.skin_vertex,
-                                                         p.aura_tet, p.barycentric, p.weight});
+                                                         p.aura_tet, p.barycentric,
+                                                         p.weight * scale});
+      }
+    }
+    if (!options_.solve_fingers) {
+      // Frozen fingers keep their warm-start rotation in the solve: make that the source's.
+      for (int i = 0; i < 2; ++i) {
+        for (int j = kLeftIndex1; j < kNumJoints; ++j) {
+          solution_[i].local_rotations[j] = source_poses[i].local_rotations[j];
+        }
       }
     }
     result_.ik = ik_->Solve(constraints_, ik_targets_, &solution_,

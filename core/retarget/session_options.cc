@@ -45,6 +45,9 @@ std::string SessionOptions::Validate() const {
   if (!(frame_time_s > 0 && frame_time_s < 1)) {
     err << "frame_time_s = " << frame_time_s << " must be in (0, 1) s; ";
   }
+  if (max_ik_constraints < 0) {
+    err << "max_ik_constraints = " << max_ik_constraints << " must be >= 0; ";
+  }
   if (max_interaction_points < 1 || max_interaction_points > 1 << 20) {
     err << "max_interaction_points = " << max_interaction_points << " out of range; ";
   }

@@ -33,6 +33,14 @@ struct SessionOptions {
   FootContactThresholds foot_contact;
   // Largest number of interaction points kept per frame (the rest are dropped and counted).
   int max_interaction_points = 4096;
+  // Largest number of them that become Es constraints in the solve: a close hug holds a few
+  // thousand points, far more than the pose has degrees of freedom, and the solve's cost grows
+  // linearly with them. Past this bound an evenly spaced subset is used with its weights
+  // scaled up so that Es keeps its magnitude. 0: all.
+  int max_ik_constraints = 600;
+  // Solve the finger joints too. Off: they follow the source's finger rotations, which cuts
+  // the unknowns from 318 to 138 (the dense solve is ~10x cheaper).
+  bool solve_fingers = false;
   // Also pose the targets after the solve and measure |p_t,i - x_i| per point (the report's
   // interaction error); costs one more skinning pass per frame.
   bool measure_interaction_error = false;
