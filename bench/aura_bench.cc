@@ -1,5 +1,9 @@
 // aura-bench: timings of Aura's stages, printed as a table or JSON.
 //
+//   aura-bench frame [--scene hug] [--threads N] [--assets DIR] [--json]
+//     the run-time stage per frame on a generated two-person scene (built-in characters):
+//     per-stage times (skinning, broad phase, narrow phase, IK) and per-frame p50/p99, on one
+//     thread and on N threads (default: all cores).
 //   aura-bench build [--json] [--repeat N]
 //     the offline stage: template body and template aura mesh, then each built-in character
 //     (body + ARAP fit + weights + parts) on one thread and on all cores, loading the whole
@@ -11,6 +15,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
+#include <optional>
 #include <thread>
 
 #include <CLI/CLI.hpp>
@@ -22,7 +28,12 @@
 #include "core/body/body_shape.h"
 #include "core/asset/asset_file.h"
 #include "core/character/cast_builder.h"
+#include "core/character/asset_directory.h"
 #include "core/character/character_codec.h"
+#include "core/metrics/timing.h"
+#include "core/retarget/retarget_session.h"
+#include "core/scene/scene_author.h"
+#include "core/scene/scene_kind.h"
 
 namespace aura {
 namespace {
@@ -160,6 +171,106 @@ int RunBuildBench(bool json, int repeat) {
   return 0;
 }
 
+// The characters: from an asset directory, or the built-in cast built in memory.
+absl::StatusOr<std::map<std::string, CharacterModelPtr>> LoadCast(const std::string& assets) {
+  if (!assets.empty()) {
+    absl::StatusOr<AssetDirectory> dir = LoadAssetDirectory(assets);
+    if (!dir.ok()) return dir.status();
+    return dir->characters;
+  }
+  absl::StatusOr<BuiltFamily> built = BuildBuiltInCast();
+  if (!built.ok()) return built.status();
+  std::map<std::string, CharacterModelPtr> cast;
+  cast[built->family->model.body.name] =
+      std::make_shared<const CharacterModel>(built->family->model);
+  for (CharacterModel& m : built->members) {
+    const std::string name = m.body.name;
+    cast[name] = std::make_shared<const CharacterModel>(std::move(m));
+  }
+  return cast;
+}
+
+nlohmann::json Percentiles(const metrics::PercentileAccumulator& a) {
+  const metrics::SampleSummary s = a.Summary();
+  return {{"p50", s.p50}, {"p99", s.p99}, {"mean", s.mean}, {"max", s.max}};
+}
+
+// Runs every frame of the scene through a session; times in milliseconds.
+nlohmann::json TimeSession(const std::array<RuntimeCharacter, 2>& sources,
+                           const std::array<RuntimeCharacter, 2>& targets,
+                           const scene::AuthoredScene& clip, int threads) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  SessionOptions options;
+  options.frame_time_s = clip.frame_time_s;
+  auto session = RetargetSession::Create(sources, targets, options);
+  if (!session.ok()) return {{"error", std::string(session.status().message())}};
+  metrics::PercentileAccumulator skinning, broad, narrow, ik, frame, points, iterations;
+  const size_t n = clip.poses[0].size();
+  for (size_t f = 0; f < n; ++f) {
+    const FrameResult& r = (*session)->Process({clip.poses[0][f], clip.poses[1][f]});
+    skinning.Add(1e3 * r.times.skinning_s);
+    broad.Add(1e3 * r.times.broad_phase_s);
+    narrow.Add(1e3 * r.times.narrow_phase_s);
+    ik.Add(1e3 * r.times.ik_s);
+    frame.Add(1e3 * r.times.total_s);
+    points.Add(r.interaction_points);
+    iterations.Add(r.ik.iterations);
+  }
+  return {{"threads", threads},
+          {"frames", n},
+          {"interaction_points", Percentiles(points)},
+          {"ik_iterations", Percentiles(iterations)},
+          {"stage_ms",
+           {{"skinning", Percentiles(skinning)},
+            {"broad_phase", Percentiles(broad)},
+            {"narrow_phase", Percentiles(narrow)},
+            {"ik", Percentiles(ik)}}},
+          {"per_frame_ms", Percentiles(frame)}};
+}
+
+int RunFrameBench(const std::string& scene_name, int threads, const std::string& assets,
+                  bool json) {
+  const std::optional<scene::SceneKind> kind = scene::SceneKindByName(scene_name);
+  if (!kind) {
+    std::fprintf(stderr, "aura-bench: unknown scene '%s'\n", scene_name.c_str());
+    return 2;
+  }
+  absl::StatusOr<std::map<std::string, CharacterModelPtr>> cast = LoadCast(assets);
+  if (!cast.ok()) {
+    std::fprintf(stderr, "aura-bench: %s\n", std::string(cast.status().message()).c_str());
+    return 1;
+  }
+  auto character = [&](const std::string& name) { return MakeRuntimeCharacter(cast->at(name)); };
+  const std::array<RuntimeCharacter, 2> sources = {character("average_man"),
+                                                   character("average_woman")};
+  const std::array<RuntimeCharacter, 2> targets = {character("tall"), character("heavy")};
+  absl::StatusOr<scene::AuthoredScene> clip = scene::AuthorScene(*kind, sources);
+  if (!clip.ok()) {
+    std::fprintf(stderr, "aura-bench: %s\n", std::string(clip.status().message()).c_str());
+    return 1;
+  }
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  nlohmann::json result = {{"benchmark", "frame"},
+                           {"scene", scene_name},
+                           {"sources", {"average_man", "average_woman"}},
+                           {"targets", {"tall", "heavy"}},
+                           {"one_thread", TimeSession(sources, targets, *clip, 1)},
+                           {"all_threads", TimeSession(sources, targets, *clip,
+                                                       threads > 0 ? threads : cores)}};
+  if (json) {
+    std::cout << result.dump(2) << std::endl;
+    return 0;
+  }
+  for (const char* key : {"one_thread", "all_threads"}) {
+    const auto& r = result[key];
+    std::printf("%-12s threads %d: per frame p50 %.2f ms, p99 %.2f ms (ik p50 %.2f ms, %g points)\n",
+                key, r["threads"].get<int>(), r["per_frame_ms"]["p50"].get<double>(),
+                r["per_frame_ms"]["p99"].get<double>(), r["stage_ms"]["ik"]["p50"].get<double>(),
+                r["interaction_points"]["p50"].get<double>());
+  }
+  return 0;
+}
+
 }  // namespace
 }  // namespace aura
 
@@ -172,7 +283,16 @@ int main(int argc, char** argv) {
   build->add_flag("--json", json, "print JSON");
   build->add_option("--repeat", repeat, "repetitions (medians are reported)")
       ->check(CLI::PositiveNumber);
+  std::string scene = "hug", assets;
+  int threads = 0;
+  CLI::App* frame = app.add_subcommand("frame", "the run-time stage per frame on a scene");
+  frame->add_option("--scene", scene, "scene kind (aura-scene --list)");
+  frame->add_option("--threads", threads, "threads for the parallel run (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  frame->add_option("--assets", assets, "asset directory (default: build the cast in memory)");
+  frame->add_flag("--json", json, "print JSON");
   CLI11_PARSE(app, argc, argv);
   if (*build) return aura::RunBuildBench(json, repeat);
+  if (*frame) return aura::RunFrameBench(scene, threads, assets, json);
   return 2;
 }

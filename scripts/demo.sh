@@ -1,11 +1,17 @@
 #!/usr/bin/env bash
-# Installs, builds and runs the main job: builds the built-in cast of characters with their
-# aura meshes into out/cast and prints the summary.
+# Installs, builds and runs the main job on the built-in characters: builds the cast with its
+# aura meshes (out/cast), authors a two-person hug on the average man and woman (out/scene),
+# retargets it onto the tall and the heavy character (out/retarget) and prints the summary.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash scripts/build.sh
-
-mkdir -p out/cast
-./build/bin/aura-build cast --out out/cast --json | tee out/cast/summary.json
-echo "summary: out/cast/summary.json"
+bin=build/bin
+mkdir -p out
+if ! ls out/cast/*.aura > /dev/null 2>&1; then
+  "$bin/aura-build" cast --out out/cast --summary out/cast/summary.json
+fi
+"$bin/aura-scene" --kind hug --assets out/cast --out out/scene
+"$bin/aura-retarget" --source out/scene/a.bvh out/scene/b.bvh --targets tall heavy \
+  --assets out/cast --out out/retarget --report out/retarget/report.json
+echo "report: out/retarget/report.json; retargeted clips: out/retarget/*.bvh"
