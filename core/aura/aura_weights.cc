@@ -38,7 +38,13 @@ SkinWeights ComputeAuraWeights(const Vertices& V, const Tetrahedra& T, int ns,
   Eigen::MatrixXd bc(ns, used.size());
   for (size_t c = 0; c < used.size(); ++c) bc.col(c) = skin_dense.col(used[c]);
 
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(Q_ff);
+  // A tiny diagonal shift keeps the factorisation defined where the FEM operator is only
+  // semi-definite numerically (sub-millimetre tets of a fine scanned skin, or a free vertex no
+  // tet uses); relative 1e-12, it changes no weight measurably.
+  Eigen::SparseMatrix<double> Q_reg = Q_ff;
+  const double shift = 1e-12 * Q_ff.diagonal().cwiseAbs().mean();
+  for (int i = 0; i < nf; ++i) Q_reg.coeffRef(i, i) += shift;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(Q_reg);
   if (solver.info() != Eigen::Success)
     throw std::runtime_error("ComputeAuraWeights: bi-Laplacian factorisation failed");
   const Eigen::MatrixXd rhs = -(Q_fs * bc);

@@ -201,6 +201,26 @@ AuraMesh BuildTemplateAura(const TriMesh& skin, const AuraOptions& options,
         std::to_string(rep.all_skin_flips) + " flips; raise crease_rounds or refine the skin");
 
   tell("checks", 0.9);
+  // TetGen can leave an added (crease) point outside every tet; such a free vertex would make
+  // the weights and the ARAP system singular, so unused non-skin vertices are dropped. Skin
+  // and outer-surface vertices keep their indices (they come first and are all used).
+  {
+    std::vector<int> used(tg.V.rows(), 0);
+    for (Eigen::Index t = 0; t < tg.T.rows(); ++t)
+      for (int k = 0; k < 4; ++k) used[tg.T(t, k)] = 1;
+    std::vector<int> new_index(tg.V.rows(), -1);
+    int n = 0;
+    for (Eigen::Index v = 0; v < tg.V.rows(); ++v)
+      if (v < ns + no || used[v]) new_index[v] = n++;
+    if (n < tg.V.rows()) {
+      Vertices kept(n, 3);
+      for (Eigen::Index v = 0; v < tg.V.rows(); ++v)
+        if (new_index[v] >= 0) kept.row(new_index[v]) = tg.V.row(v);
+      for (Eigen::Index t = 0; t < tg.T.rows(); ++t)
+        for (int k = 0; k < 4; ++k) tg.T(t, k) = new_index[tg.T(t, k)];
+      tg.V = std::move(kept);
+    }
+  }
   AuraMesh aura;
   aura.V = tg.V;
   aura.T = tg.T;

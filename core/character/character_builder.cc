@@ -72,10 +72,15 @@ absl::StatusOr<std::shared_ptr<const FamilyTemplate>> BuildFamilyTemplate(
   Report(progress, absl::StrFormat("template aura: %d vertices, %d tetrahedra",
                                    m.aura.NumVertices(), m.aura.NumTets()));
   CharacterBuildTimes times;
-  CompleteAura(&m, nullptr, nullptr, &times);
+  try {
+    CompleteAura(&m, nullptr, nullptr, &times);
+    out->fitter = std::make_shared<const ArapFitter>(m.aura);
+  } catch (const std::exception& e) {
+    return absl::InternalError(absl::StrCat("template aura of ", m.body.name, ": ", e.what()));
+  }
   Report(progress, absl::StrFormat("template aura: weights %.2f s, parts and cylinders %.2f s",
                                    times.weights_s, times.parts_s));
-  out->fitter = std::make_shared<const ArapFitter>(m.aura);
+  out->min_tet_volume_m3 = options.min_tet_volume_m3;
   out->build_seconds = SecondsSince(start);
   m.build_seconds = out->build_seconds;
   return std::shared_ptr<const FamilyTemplate>(std::move(out));
@@ -114,12 +119,18 @@ absl::StatusOr<CharacterModel> BuildCharacterModel(const FamilyTemplate& family,
   CharacterBuildTimes times;
   auto fit_start = std::chrono::steady_clock::now();
   ArapReport report;
-  if (std::string err = family.fitter->Fit(m.body.skin.V, ArapOptions{}, &m.aura.V, &report);
+  ArapOptions arap;
+  arap.min_tet_volume_m3 = family.min_tet_volume_m3;
+  if (std::string err = family.fitter->Fit(m.body.skin.V, arap, &m.aura.V, &report);
       !err.empty()) {
     return absl::InternalError(absl::StrCat(m.body.name, ": aura fit failed: ", err));
   }
   times.aura_fit_s = SecondsSince(fit_start);
-  CompleteAura(&m, &tmpl.aura.vertex_part, &tmpl.aura.tet_part, &times);
+  try {
+    CompleteAura(&m, &tmpl.aura.vertex_part, &tmpl.aura.tet_part, &times);
+  } catch (const std::exception& e) {
+    return absl::InternalError(absl::StrCat(m.body.name, ": ", e.what()));
+  }
   times.total_s = SecondsSince(start);
   m.build_seconds = times.total_s;
   if (times_out) *times_out = times;

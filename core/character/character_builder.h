@@ -30,6 +30,8 @@ struct FamilyTemplate {
   std::string family;
   CharacterModel model;                       // the template character itself
   std::shared_ptr<const ArapFitter> fitter;   // factorised on the template aura
+  // Every member's tets must keep a signed volume above this (AuraOptions::min_tet_volume_m3).
+  double min_tet_volume_m3 = AuraOptions{}.min_tet_volume_m3;
   double build_seconds = 0;                   // template aura + its weights and parts
 };
 

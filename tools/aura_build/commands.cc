@@ -98,8 +98,19 @@ int RunFamily(const FamilyArgs& args) {
   bodies.erase(bodies.begin());
   const std::string family_name = template_body.name;
   BuiltFamily built;
-  auto family = BuildFamilyTemplate(family_name, std::move(template_body),
-                                    OptionsWithOffset(args.offset_m), progress.Fn());
+  // Real scans and sculpted meshes have creases finer than the crease layer can always open
+  // (ears, lips, between toes). Tets left with four skin vertices are kept, and every member's
+  // fit below still refuses any inverted or degenerate tet, so the guarantee holds per
+  // character.
+  AuraOptions aura_options = OptionsWithOffset(args.offset_m);
+  aura_options.allow_all_skin_tets = true;
+  // Their skins resolve sub-millimetre detail (edges from 0.3 mm), so the tets there are
+  // legitimately tiny and flatter where a fine skin meets a coarse offset surface: the
+  // acceptance bounds are relaxed accordingly (barycentric lookups stay well posed).
+  aura_options.min_tet_volume_m3 = 1e-14;
+  aura_options.min_dihedral_deg = 0.5;
+  auto family =
+      BuildFamilyTemplate(family_name, std::move(template_body), aura_options, progress.Fn());
   if (!family.ok()) return Fail(family.status());
   built.family = *family;
   auto members = BuildFamilyMembers(*built.family, std::move(bodies), progress.Fn());
