@@ -69,19 +69,7 @@ const PositionLayout* LayoutOf(JointLayout layout) {
 absl::StatusOr<Skeleton> SkeletonOf(const SourceSkeletonSpec& spec, const Skeleton& template_skeleton,
                                     int person) {
   const std::string field = absl::StrCat("sources[", person, "].skeleton");
-  if (spec.bone_lengths) {
-    Skeleton s = template_skeleton;
-    for (int j = 1; j < kNumJoints; ++j) {
-      const Eigen::Vector3d offset = template_skeleton.RestOffset(j);
-      const double n = offset.norm();
-      const Eigen::Vector3d bone =
-          n > 0 ? Eigen::Vector3d(offset / n * (*spec.bone_lengths)[j]) : Eigen::Vector3d::Zero();
-      s.rest_positions.row(j) = s.rest_positions.row(kJointParents[j]) + bone.transpose();
-    }
-    s.rest_positions.col(1).array() += template_skeleton.rest_positions.col(1).minCoeff() -
-                                       s.rest_positions.col(1).minCoeff();
-    return s;
-  }
+  if (spec.bone_lengths) return WithBoneLengths(template_skeleton, *spec.bone_lengths);
   if (spec.layout == JointLayout::kCanonical52) {
     if (spec.rest_positions.size() != static_cast<size_t>(kNumJoints)) {
       return absl::InvalidArgumentError(absl::StrCat(field, ".rest_positions: ",

@@ -11,12 +11,6 @@
 namespace aura {
 namespace {
 
-using FaceKey = std::array<int, 3>;
-FaceKey Sorted(int a, int b, int c) {
-  FaceKey k = {a, b, c};
-  std::sort(k.begin(), k.end());
-  return k;
-}
 
 }  // namespace
 
@@ -44,7 +38,7 @@ Triangles BoundaryFaces(const Tetrahedra& T) {
   for (int t = 0; t < T.rows(); ++t)
     for (const auto& f : kFaces) {
       const FaceKey oriented = {T(t, f[0]), T(t, f[1]), T(t, f[2])};
-      auto& e = count[Sorted(oriented[0], oriented[1], oriented[2])];
+      auto& e = count[SortedFaceKey(oriented[0], oriented[1], oriented[2])];
       ++e.first;
       e.second = oriented;
     }
@@ -77,12 +71,12 @@ std::string ValidateAuraMesh(const AuraMesh& aura, const TriMesh& skin, double m
   // the skin) plus outer_faces (as given), nothing more, so no Steiner point lies on either.
   std::map<FaceKey, FaceKey> expected;
   for (int f = 0; f < skin.F.rows(); ++f)
-    expected[Sorted(skin.F(f, 0), skin.F(f, 1), skin.F(f, 2))] = {skin.F(f, 0), skin.F(f, 2),
+    expected[SortedFaceKey(skin.F(f, 0), skin.F(f, 1), skin.F(f, 2))] = {skin.F(f, 0), skin.F(f, 2),
                                                                   skin.F(f, 1)};
   for (int f = 0; f < aura.outer_faces.rows(); ++f) {
     const auto& o = aura.outer_faces;
     if (std::min({o(f, 0), o(f, 1), o(f, 2)}) < ns) return "an outer face uses a skin vertex";
-    expected[Sorted(o(f, 0), o(f, 1), o(f, 2))] = {o(f, 0), o(f, 1), o(f, 2)};
+    expected[SortedFaceKey(o(f, 0), o(f, 1), o(f, 2))] = {o(f, 0), o(f, 1), o(f, 2)};
   }
   const Triangles boundary = BoundaryFaces(aura.T);
   if (boundary.rows() != static_cast<int>(expected.size())) {
@@ -91,7 +85,7 @@ std::string ValidateAuraMesh(const AuraMesh& aura, const TriMesh& skin, double m
     return err.str();
   }
   for (int f = 0; f < boundary.rows(); ++f) {
-    const auto it = expected.find(Sorted(boundary(f, 0), boundary(f, 1), boundary(f, 2)));
+    const auto it = expected.find(SortedFaceKey(boundary(f, 0), boundary(f, 1), boundary(f, 2)));
     if (it == expected.end()) {
       err << "boundary face " << boundary.row(f) << " is neither a skin nor an outer face";
       return err.str();

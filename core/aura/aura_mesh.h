@@ -5,6 +5,8 @@
 // (paper eqs. 6-7).
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -53,6 +55,15 @@ struct TetMeshQuality {
   int num_nonpositive = 0;  // tets with signed volume <= 0
 };
 TetMeshQuality MeasureTetMesh(const Vertices& V, const Tetrahedra& T);
+
+// A triangle's vertex indices in increasing order: the key that identifies a face whatever its
+// orientation (face maps of BoundaryFaces, the crease layer).
+using FaceKey = std::array<int, 3>;
+inline FaceKey SortedFaceKey(int a, int b, int c) {
+  FaceKey k = {a, b, c};
+  std::sort(k.begin(), k.end());
+  return k;
+}
 
 // Faces of T that belong to exactly one tet, oriented outward from the tet region.
 Triangles BoundaryFaces(const Tetrahedra& T);

@@ -9,17 +9,12 @@
 
 #include <Eigen/Geometry>
 
+#include "core/aura/aura_mesh.h"
 #include "core/geometry/tetrahedron.h"
 
 namespace aura {
 namespace {
 
-using FaceKey = std::array<int, 3>;
-FaceKey Sorted(int a, int b, int c) {
-  FaceKey k = {a, b, c};
-  std::sort(k.begin(), k.end());
-  return k;
-}
 
 // Angle-weighted unit vertex normals and mean incident edge lengths of a closed mesh.
 void VertexNormalsAndEdgeLengths(const TriMesh& m, std::vector<Eigen::Vector3d>* normals,
@@ -144,13 +139,13 @@ FlipReport FlipOutAllSkinTets(const Vertices& V, int ns, double min_volume_m3,
   auto add = [&](int t) {
     for (const auto& f : kFaces) {
       auto [it, inserted] =
-          adj.try_emplace(Sorted(T(t, f[0]), T(t, f[1]), T(t, f[2])), std::array<int, 2>{-1, -1});
+          adj.try_emplace(SortedFaceKey(T(t, f[0]), T(t, f[1]), T(t, f[2])), std::array<int, 2>{-1, -1});
       (it->second[0] < 0 ? it->second[0] : it->second[1]) = t;
     }
   };
   auto remove = [&](int t) {
     for (const auto& f : kFaces) {
-      auto& e = adj[Sorted(T(t, f[0]), T(t, f[1]), T(t, f[2]))];
+      auto& e = adj[SortedFaceKey(T(t, f[0]), T(t, f[1]), T(t, f[2]))];
       if (e[0] == t) e[0] = e[1];
       e[1] = -1;
     }
@@ -166,7 +161,7 @@ FlipReport FlipOutAllSkinTets(const Vertices& V, int ns, double min_volume_m3,
     int best_n = -1, best_face = -1, best_e = -1;
     for (int fi = 0; fi < 4; ++fi) {
       const int x = T(k, kFaces[fi][0]), y = T(k, kFaces[fi][1]), z = T(k, kFaces[fi][2]);
-      const auto& e = adj[Sorted(x, y, z)];
+      const auto& e = adj[SortedFaceKey(x, y, z)];
       const int n = e[0] == k ? e[1] : e[0];
       if (n < 0) continue;  // a boundary (skin) face
       int apex = -1;
@@ -213,13 +208,13 @@ int StarInsertIntoAllSkinTets(int ns, double min_volume_m3, double min_dihedral_
   auto add = [&](int t) {
     for (const auto& f : kFaces) {
       auto [it, ok] =
-          adj.try_emplace(Sorted(T(t, f[0]), T(t, f[1]), T(t, f[2])), std::array<int, 2>{-1, -1});
+          adj.try_emplace(SortedFaceKey(T(t, f[0]), T(t, f[1]), T(t, f[2])), std::array<int, 2>{-1, -1});
       (it->second[0] < 0 ? it->second[0] : it->second[1]) = t;
     }
   };
   auto remove = [&](int t) {
     for (const auto& f : kFaces) {
-      auto& e = adj[Sorted(T(t, f[0]), T(t, f[1]), T(t, f[2]))];
+      auto& e = adj[SortedFaceKey(T(t, f[0]), T(t, f[1]), T(t, f[2]))];
       if (e[0] == t) e[0] = e[1];
       e[1] = -1;
     }
@@ -239,7 +234,7 @@ int StarInsertIntoAllSkinTets(int ns, double min_volume_m3, double min_dihedral_
       const std::vector<int> seeds = cavity;
       for (int s : seeds)
         for (const auto& f : kFaces) {
-          const auto& e = adj[Sorted(T(s, f[0]), T(s, f[1]), T(s, f[2]))];
+          const auto& e = adj[SortedFaceKey(T(s, f[0]), T(s, f[1]), T(s, f[2]))];
           const int n = e[0] == s ? e[1] : e[0];
           if (n >= 0 && std::find(cavity.begin(), cavity.end(), n) == cavity.end())
             cavity.push_back(n);
@@ -247,7 +242,7 @@ int StarInsertIntoAllSkinTets(int ns, double min_volume_m3, double min_dihedral_
       boundary.clear();
       for (int t : cavity)
         for (const auto& f : kFaces) {
-          const auto& e = adj[Sorted(T(t, f[0]), T(t, f[1]), T(t, f[2]))];
+          const auto& e = adj[SortedFaceKey(T(t, f[0]), T(t, f[1]), T(t, f[2]))];
           const int other = e[0] == t ? e[1] : e[0];
           if (std::find(cavity.begin(), cavity.end(), other) == cavity.end())
             boundary.push_back({T(t, f[0]), T(t, f[2]), T(t, f[1])});  // inward

@@ -47,8 +47,11 @@ absl::StatusOr<CharacterModelPtr> FitSourceCharacter(const SourceClip& source, d
   absl::StatusOr<Skeleton> actor = EstimateSourceActorSkeleton(
       source.clip, source.map, scale, family.model.body.skeleton);
   if (!actor.ok()) return actor.status();
+  // The actor's bone lengths on the family's rest directions: a body posed like the capture's
+  // rest (a T-pose, say) would be too far from the template for its aura to follow.
+  const Skeleton skeleton = WithBoneLengths(family.model.body.skeleton, actor->BoneLengths());
   const std::vector<BodyShape> cast = BuiltInCast();
-  Body body = body_model.MakeBodyForSkeleton(*actor, cast.front());
+  Body body = body_model.MakeBodyForSkeleton(skeleton, cast.front());
   body.name = name;
   absl::StatusOr<CharacterModel> model = BuildCharacterModel(family, std::move(body));
   if (!model.ok()) return model.status();
@@ -108,6 +111,7 @@ absl::StatusOr<BatchResult> RunBatchRetarget(const BatchRequest& request,
     targets[i] = MakeRuntimeCharacter(*t);
   }
   std::optional<BodyModel> body_model;
+  std::vector<std::string> fallbacks;
   std::shared_ptr<const FamilyTemplate> family;
   for (int i = 0; i < 2; ++i) {
     if (!request.source_characters[i].empty()) {
@@ -125,7 +129,26 @@ absl::StatusOr<BatchResult> RunBatchRetarget(const BatchRequest& request,
     }
     absl::StatusOr<CharacterModelPtr> s =
         FitSourceCharacter(sources[i], *scale, *body_model, *family, i == 0 ? "source_a" : "source_b");
-    if (!s.ok()) return s.status();
+    if (!s.ok()) {
+      // Some captures have proportions no body of the family can take on (the aura fit would
+      // invert tets): use the family member closest in stature instead, and say so.
+      absl::StatusOr<Skeleton> actor = EstimateSourceActorSkeleton(
+          sources[i].clip, sources[i].map, *scale, family->model.body.skeleton);
+      const double actor_height = actor.ok() ? actor->HeadJointHeight() : 0;
+      CharacterModelPtr best;
+      for (const auto& [name, model] : assets->characters) {
+        if (model->family != family->family || name.rfind("template_", 0) == 0) continue;
+        if (!best || std::abs(model->body.skeleton.HeadJointHeight() - actor_height) <
+                         std::abs(best->body.skeleton.HeadJointHeight() - actor_height)) {
+          best = model;
+        }
+      }
+      if (!best) return s.status();
+      say(absl::StrCat("actor ", i == 0 ? "A" : "B", ": no body fits its skeleton (",
+                       s.status().message(), "); using ", best->body.name, " instead"));
+      fallbacks.push_back(absl::StrCat(i == 0 ? "A" : "B", ": ", best->body.name));
+      s = best;
+    }
     source_characters[i] = MakeRuntimeCharacter(*s);
   }
 
@@ -229,6 +252,7 @@ absl::StatusOr<BatchResult> RunBatchRetarget(const BatchRequest& request,
   result.report["source_characters"] = {source_characters[0].model->body.name,
                                         source_characters[1].model->body.name};
   result.report["targets"] = {request.targets[0], request.targets[1]};
+  result.report["source_character_fallbacks"] = fallbacks;
   result.report["source_scale_m_per_unit"] = *scale;
   result.report["source_scale_rule"] = scale_rule;
   result.report["frame_time_s"] = frame_time_s;

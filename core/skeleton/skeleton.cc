@@ -16,6 +16,20 @@ std::array<double, kNumJoints> Skeleton::BoneLengths() const {
   return lengths;
 }
 
+Skeleton WithBoneLengths(const Skeleton& shape, const std::array<double, kNumJoints>& lengths) {
+  Skeleton s = shape;
+  for (int j = 1; j < kNumJoints; ++j) {
+    const Eigen::Vector3d offset = shape.RestOffset(j);
+    const double n = offset.norm();
+    const Eigen::Vector3d bone = n > 0 ? Eigen::Vector3d(offset / n * lengths[j])
+                                       : Eigen::Vector3d::Zero();
+    s.rest_positions.row(j) = s.rest_positions.row(kJointParents[j]) + bone.transpose();
+  }
+  s.rest_positions.col(1).array() +=
+      shape.rest_positions.col(1).minCoeff() - s.rest_positions.col(1).minCoeff();
+  return s;
+}
+
 Pose Pose::Rest(const Skeleton& skeleton) {
   Pose pose;
   pose.root_position = skeleton.rest_positions.row(kPelvis).transpose();

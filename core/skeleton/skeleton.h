@@ -31,6 +31,12 @@ struct Skeleton {
   double HeadJointHeight() const { return rest_positions(kHead, 1); }
 };
 
+// `shape`'s rest bone directions with the given bone lengths (indexed by child joint, metres),
+// root at the same place and the lowest joint kept at the same height. Builds a character's
+// rest skeleton from another skeleton's proportions when the two rest poses differ (a T-pose
+// capture on an A-pose body): motion is mapped by bone directions, so lengths are what count.
+Skeleton WithBoneLengths(const Skeleton& shape, const std::array<double, kNumJoints>& lengths);
+
 struct Pose {
   // World position of the root joint (pelvis), metres.
   Eigen::Vector3d root_position = Eigen::Vector3d::Zero();

@@ -84,3 +84,25 @@ TEST(SkinningTransforms, MapRestPointsRigidlyWithTheirJoint) {
 
 }  // namespace
 }  // namespace aura
+
+namespace aura {
+namespace {
+
+TEST(WithBoneLengths, KeepsDirectionsAndTakesLengths) {
+  Skeleton shape;
+  for (int j = 1; j < kNumJoints; ++j) {
+    shape.rest_positions.row(j) =
+        shape.rest_positions.row(kJointParents[j]) + Eigen::RowVector3d(0.01 * (j % 3), 0.1, 0.02);
+  }
+  std::array<double, kNumJoints> lengths{};
+  for (int j = 1; j < kNumJoints; ++j) lengths[j] = 0.05 + 0.001 * j;
+  const Skeleton s = WithBoneLengths(shape, lengths);
+  for (int j = 1; j < kNumJoints; ++j) {
+    EXPECT_NEAR(s.BoneLength(j), lengths[j], 1e-12);
+    EXPECT_LT((s.RestOffset(j).normalized() - shape.RestOffset(j).normalized()).norm(), 1e-12);
+  }
+  EXPECT_NEAR(s.rest_positions.col(1).minCoeff(), shape.rest_positions.col(1).minCoeff(), 1e-12);
+}
+
+}  // namespace
+}  // namespace aura
