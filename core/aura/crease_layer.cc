@@ -15,6 +15,36 @@
 namespace aura {
 namespace {
 
+// Outward faces of a positive tet (a, b, c, d): face i is opposite vertex i.
+constexpr int kTetFaces[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+
+// The (at most two) tets on each face of T, kept current while tets are replaced in place.
+class FaceAdjacency : public std::map<FaceKey, std::array<int, 2>> {
+ public:
+  explicit FaceAdjacency(const Tetrahedra& T) : T_(T) {
+    for (int t = 0; t < T.rows(); ++t) Add(t);
+  }
+  void Add(int t) {
+    for (const auto& f : kTetFaces) {
+      auto [it, inserted] = try_emplace(Key(t, f), std::array<int, 2>{-1, -1});
+      (it->second[0] < 0 ? it->second[0] : it->second[1]) = t;
+    }
+  }
+  void Remove(int t) {
+    for (const auto& f : kTetFaces) {
+      auto& e = (*this)[Key(t, f)];
+      if (e[0] == t) e[0] = e[1];
+      e[1] = -1;
+    }
+  }
+
+ private:
+  FaceKey Key(int t, const int (&f)[3]) const {
+    return SortedFaceKey(T_(t, f[0]), T_(t, f[1]), T_(t, f[2]));
+  }
+  const Tetrahedra& T_;
+};
+
 
 // Angle-weighted unit vertex normals and mean incident edge lengths of a closed mesh.
 void VertexNormalsAndEdgeLengths(const TriMesh& m, std::vector<Eigen::Vector3d>* normals,
@@ -133,24 +163,7 @@ std::vector<Eigen::Vector3d> CreaseLayerPoints(const TriMesh& skin, const Triang
 FlipReport FlipOutAllSkinTets(const Vertices& V, int ns, double min_volume_m3,
                               double min_dihedral_deg, Tetrahedra* T_ptr) {
   Tetrahedra& T = *T_ptr;
-  // Outward faces of a positive tet (a, b, c, d): opposite vertex i.
-  static constexpr int kFaces[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-  std::map<FaceKey, std::array<int, 2>> adj;
-  auto add = [&](int t) {
-    for (const auto& f : kFaces) {
-      auto [it, inserted] =
-          adj.try_emplace(SortedFaceKey(T(t, f[0]), T(t, f[1]), T(t, f[2])), std::array<int, 2>{-1, -1});
-      (it->second[0] < 0 ? it->second[0] : it->second[1]) = t;
-    }
-  };
-  auto remove = [&](int t) {
-    for (const auto& f : kFaces) {
-      auto& e = adj[SortedFaceKey(T(t, f[0]), T(t, f[1]), T(t, f[2]))];
-      if (e[0] == t) e[0] = e[1];
-      e[1] = -1;
-    }
-  };
-  for (int t = 0; t < T.rows(); ++t) add(t);
+  FaceAdjacency adj(T);
   auto vtx = [&](int i) -> Eigen::Vector3d { return V.row(i).transpose(); };
 
   FlipReport rep;
@@ -160,7 +173,7 @@ FlipReport FlipOutAllSkinTets(const Vertices& V, int ns, double min_volume_m3,
     double best_q = -1;
     int best_n = -1, best_face = -1, best_e = -1;
     for (int fi = 0; fi < 4; ++fi) {
-      const int x = T(k, kFaces[fi][0]), y = T(k, kFaces[fi][1]), z = T(k, kFaces[fi][2]);
+      const int x = T(k, kTetFaces[fi][0]), y = T(k, kTetFaces[fi][1]), z = T(k, kTetFaces[fi][2]);
       const auto& e = adj[SortedFaceKey(x, y, z)];
       const int n = e[0] == k ? e[1] : e[0];
       if (n < 0) continue;  // a boundary (skin) face
@@ -182,18 +195,18 @@ FlipReport FlipOutAllSkinTets(const Vertices& V, int ns, double min_volume_m3,
       ++rep.remaining;
       continue;
     }
-    const int x = T(k, kFaces[best_face][0]), y = T(k, kFaces[best_face][1]),
-              z = T(k, kFaces[best_face][2]), d = T(k, best_face);
-    remove(k);
-    remove(best_n);
+    const int x = T(k, kTetFaces[best_face][0]), y = T(k, kTetFaces[best_face][1]),
+              z = T(k, kTetFaces[best_face][2]), d = T(k, best_face);
+    adj.Remove(k);
+    adj.Remove(best_n);
     T.row(k) << x, y, d, best_e;
     T.row(best_n) << y, z, d, best_e;
     const int t3 = static_cast<int>(T.rows());
     T.conservativeResize(t3 + 1, 4);
     T.row(t3) << z, x, d, best_e;
-    add(k);
-    add(best_n);
-    add(t3);
+    adj.Add(k);
+    adj.Add(best_n);
+    adj.Add(t3);
     ++rep.flips;
   }
   return rep;
@@ -203,23 +216,7 @@ int StarInsertIntoAllSkinTets(int ns, double min_volume_m3, double min_dihedral_
                               Vertices* V_ptr, Tetrahedra* T_ptr, int* inserted) {
   Vertices& V = *V_ptr;
   Tetrahedra& T = *T_ptr;
-  static constexpr int kFaces[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-  std::map<FaceKey, std::array<int, 2>> adj;
-  auto add = [&](int t) {
-    for (const auto& f : kFaces) {
-      auto [it, ok] =
-          adj.try_emplace(SortedFaceKey(T(t, f[0]), T(t, f[1]), T(t, f[2])), std::array<int, 2>{-1, -1});
-      (it->second[0] < 0 ? it->second[0] : it->second[1]) = t;
-    }
-  };
-  auto remove = [&](int t) {
-    for (const auto& f : kFaces) {
-      auto& e = adj[SortedFaceKey(T(t, f[0]), T(t, f[1]), T(t, f[2]))];
-      if (e[0] == t) e[0] = e[1];
-      e[1] = -1;
-    }
-  };
-  for (int t = 0; t < T.rows(); ++t) add(t);
+  FaceAdjacency adj(T);
   auto vtx = [&](int i) -> Eigen::Vector3d { return V.row(i).transpose(); };
 
   int left = 0, count = 0;
@@ -229,11 +226,11 @@ int StarInsertIntoAllSkinTets(int ns, double min_volume_m3, double min_dihedral_
     std::vector<int> cavity = {k};
     std::vector<std::array<int, 3>> boundary;
     double best_q = -1;
-    Eigen::Vector3d best;
+    Eigen::Vector3d best = Eigen::Vector3d::Zero();
     for (int level = 0; level < 3 && !(best_q > min_dihedral_deg); ++level) {
       const std::vector<int> seeds = cavity;
       for (int s : seeds)
-        for (const auto& f : kFaces) {
+        for (const auto& f : kTetFaces) {
           const auto& e = adj[SortedFaceKey(T(s, f[0]), T(s, f[1]), T(s, f[2]))];
           const int n = e[0] == s ? e[1] : e[0];
           if (n >= 0 && std::find(cavity.begin(), cavity.end(), n) == cavity.end())
@@ -241,7 +238,7 @@ int StarInsertIntoAllSkinTets(int ns, double min_volume_m3, double min_dihedral_
         }
       boundary.clear();
       for (int t : cavity)
-        for (const auto& f : kFaces) {
+        for (const auto& f : kTetFaces) {
           const auto& e = adj[SortedFaceKey(T(t, f[0]), T(t, f[1]), T(t, f[2]))];
           const int other = e[0] == t ? e[1] : e[0];
           if (std::find(cavity.begin(), cavity.end(), other) == cavity.end())
@@ -279,13 +276,13 @@ int StarInsertIntoAllSkinTets(int ns, double min_volume_m3, double min_dihedral_
     const int pv = static_cast<int>(V.rows());
     V.conservativeResize(pv + 1, 3);
     V.row(pv) = best.transpose();
-    for (int t : cavity) remove(t);
+    for (int t : cavity) adj.Remove(t);
     const int first_new = static_cast<int>(T.rows());
     T.conservativeResize(first_new + static_cast<int>(boundary.size() - cavity.size()), 4);
     for (size_t i = 0; i < boundary.size(); ++i) {
       const int row = i < cavity.size() ? cavity[i] : first_new + static_cast<int>(i - cavity.size());
       T.row(row) << boundary[i][0], boundary[i][1], boundary[i][2], pv;
-      add(row);
+      adj.Add(row);
     }
     ++count;
   }
