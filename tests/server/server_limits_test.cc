@@ -91,7 +91,11 @@ TEST(ServerLimits, StreamsBeyondTheMaximumAreResourceExhausted) {
     st->WritesDone();
     EXPECT_TRUE(st->Finish().ok());
   }
-  // A slot frees up once a stream ends.
+  // A slot frees up once a stream ends: the client's Finish can return before the server's
+  // reactor has released it, so wait (bounded) for the server to see the streams closed.
+  for (int i = 0; i < 200 && server.server().stats().Snapshot().active_streams > 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   auto ctx2 = Context();
   auto again = stub->Retarget(ctx2.get());
   again->Write(SessionRequest());
