@@ -3,7 +3,8 @@
 //   aura-bench frame [--scene hug] [--threads N] [--assets DIR] [--json]
 //     the run-time stage per frame on a generated two-person scene (built-in characters):
 //     per-stage times (skinning, broad phase, narrow phase, IK) and per-frame p50/p99, on one
-//     thread and on N threads (default: all cores).
+//     thread and on N threads (default: all cores), with two one-thread baselines of the same
+//     run: the narrow phase without temporal coherence, and that for every skin vertex.
 //   aura-bench build [--json] [--repeat N]
 //     the offline stage: template body and template aura mesh, then each built-in character
 //     (body + ARAP fit + weights + parts) on one thread and on all cores, loading the whole
@@ -198,10 +199,12 @@ nlohmann::json Percentiles(const metrics::PercentileAccumulator& a) {
 // Runs every frame of the scene through a session; times in milliseconds.
 nlohmann::json TimeSession(const std::array<RuntimeCharacter, 2>& sources,
                            const std::array<RuntimeCharacter, 2>& targets,
-                           const scene::AuthoredScene& clip, int threads) {
+                           const scene::AuthoredScene& clip, int threads,
+                           bool temporal_coherence = true) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   SessionOptions options;
   options.frame_time_s = clip.frame_time_s;
+  options.temporal_coherence = temporal_coherence;
   auto session = RetargetSession::Create(sources, targets, options);
   if (!session.ok()) return {{"error", std::string(session.status().message())}};
   metrics::PercentileAccumulator skinning, broad, narrow, ik, frame, points, iterations;
@@ -217,6 +220,7 @@ nlohmann::json TimeSession(const std::array<RuntimeCharacter, 2>& sources,
     iterations.Add(r.ik.iterations);
   }
   return {{"threads", threads},
+          {"temporal_coherence", temporal_coherence},
           {"frames", n},
           {"interaction_points", Percentiles(points)},
           {"ik_iterations", Percentiles(iterations)},
@@ -250,22 +254,52 @@ int RunFrameBench(const std::string& scene_name, int threads, const std::string&
     return 1;
   }
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  CollisionModelOptions every_vertex;
+  every_vertex.query_spacing_m = every_vertex.hand_query_spacing_m = 0;
+  std::array<RuntimeCharacter, 2> every_vertex_sources = sources;
+  for (RuntimeCharacter& c : every_vertex_sources) {
+    c.collision = BuildCollisionModel(*c.model, every_vertex);
+  }
+  // How much of each source skin the narrow phase locates (collision_model.h).
+  nlohmann::json query_vertices = nlohmann::json::array();
+  for (const RuntimeCharacter& c : sources) {
+    int n = 0, hands = 0;
+    for (int p = 0; p < kNumBodyParts; ++p) {
+      const int k = static_cast<int>(c.collision->parts[p].query_vertices.size());
+      n += k;
+      if (p == kPartLeftHand || p == kPartRightHand) hands += k;
+    }
+    query_vertices.push_back(
+        {{"query", n}, {"of_which_hands", hands}, {"skin", c.collision->num_skin_vertices}});
+  }
   nlohmann::json result = {{"benchmark", "frame"},
+                           {"source_query_vertices", query_vertices},
                            {"scene", scene_name},
                            {"sources", {"average_man", "average_woman"}},
                            {"targets", {"tall", "heavy"}},
                            {"one_thread", TimeSession(sources, targets, *clip, 1)},
+                           // Baselines of the same run: every frame located from scratch, and
+                           // that for every skin vertex (no query subset).
+                           {"one_thread_without_coherence",
+                            TimeSession(sources, targets, *clip, 1, /*temporal_coherence=*/false)},
+                           {"one_thread_every_vertex_without_coherence",
+                            TimeSession(every_vertex_sources, targets, *clip, 1,
+                                        /*temporal_coherence=*/false)},
                            {"all_threads", TimeSession(sources, targets, *clip,
                                                        threads > 0 ? threads : cores)}};
   if (json) {
     std::cout << result.dump(2) << std::endl;
     return 0;
   }
-  for (const char* key : {"one_thread", "all_threads"}) {
+  for (const char* key : {"one_thread", "one_thread_without_coherence",
+                          "one_thread_every_vertex_without_coherence", "all_threads"}) {
     const auto& r = result[key];
-    std::printf("%-12s threads %d: per frame p50 %.2f ms, p99 %.2f ms (ik p50 %.2f ms, %g points)\n",
+    std::printf("%-41s threads %d: per frame p50 %.2f ms, p99 %.2f ms (narrow p50 %.2f ms, "
+                "ik p50 %.2f ms, %g points)\n",
                 key, r["threads"].get<int>(), r["per_frame_ms"]["p50"].get<double>(),
-                r["per_frame_ms"]["p99"].get<double>(), r["stage_ms"]["ik"]["p50"].get<double>(),
+                r["per_frame_ms"]["p99"].get<double>(),
+                r["stage_ms"]["narrow_phase"]["p50"].get<double>(),
+                r["stage_ms"]["ik"]["p50"].get<double>(),
                 r["interaction_points"]["p50"].get<double>());
   }
   return 0;

@@ -2,10 +2,50 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstdint>
+#include <unordered_map>
 
 namespace aura {
 
-CollisionModelPtr BuildCollisionModel(const CharacterModel& model) {
+std::vector<int> PoissonDiskSubset(const Vertices& V, const std::vector<int>& candidates,
+                                   double spacing_m) {
+  if (!(spacing_m > 0)) return candidates;
+  // Kept vertices bucketed by cells of side spacing_m: a conflict is in the 27 cells around.
+  const auto cell_of = [&](int v) {
+    return (V.row(v) / spacing_m).array().floor().cast<int64_t>().eval();
+  };
+  const auto key = [](int64_t x, int64_t y, int64_t z) {
+    return ((x & 0x1FFFFF) << 42) | ((y & 0x1FFFFF) << 21) | (z & 0x1FFFFF);
+  };
+  std::unordered_map<int64_t, std::vector<int>> kept_in_cell;
+  std::vector<int> out;
+  const double spacing_sq = spacing_m * spacing_m;
+  for (int v : candidates) {
+    const auto c = cell_of(v);
+    bool conflict = false;
+    for (int dx = -1; dx <= 1 && !conflict; ++dx) {
+      for (int dy = -1; dy <= 1 && !conflict; ++dy) {
+        for (int dz = -1; dz <= 1 && !conflict; ++dz) {
+          const auto it = kept_in_cell.find(key(c[0] + dx, c[1] + dy, c[2] + dz));
+          if (it == kept_in_cell.end()) continue;
+          for (int u : it->second) {
+            if ((V.row(u) - V.row(v)).squaredNorm() < spacing_sq) {
+              conflict = true;
+              break;
+            }
+          }
+        }
+      }
+    }
+    if (conflict) continue;
+    kept_in_cell[key(c[0], c[1], c[2])].push_back(v);
+    out.push_back(v);
+  }
+  return out;
+}
+
+CollisionModelPtr BuildCollisionModel(const CharacterModel& model,
+                                      const CollisionModelOptions& options) {
   const AuraMesh& aura = model.aura;
   assert(aura.num_skin_vertices > 0 && aura.num_skin_vertices <= aura.NumVertices());
   assert(static_cast<int>(aura.vertex_part.size()) == aura.NumVertices() &&
@@ -19,6 +59,7 @@ CollisionModelPtr BuildCollisionModel(const CharacterModel& model) {
   out->num_aura_vertices = aura.NumVertices();
   out->num_skin_vertices = aura.num_skin_vertices;
   out->num_tets = aura.NumTets();
+  out->tet_neighbors = ComputeTetNeighbors(aura.T);
 
   for (int t = 0; t < aura.NumTets(); ++t) {
     CollisionPart& part = out->parts[aura.tet_part[t]];
@@ -30,6 +71,12 @@ CollisionModelPtr BuildCollisionModel(const CharacterModel& model) {
   }
   for (int v = 0; v < aura.num_skin_vertices; ++v) {
     out->parts[aura.vertex_part[v]].skin_vertices.push_back(v);
+  }
+  for (int p = 0; p < kNumBodyParts; ++p) {
+    CollisionPart& part = out->parts[p];
+    const bool hand = p == kPartLeftHand || p == kPartRightHand;
+    part.query_vertices = PoissonDiskSubset(
+        aura.V, part.skin_vertices, hand ? options.hand_query_spacing_m : options.query_spacing_m);
   }
 
   std::vector<Eigen::AlignedBox3d> boxes;

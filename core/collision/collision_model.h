@@ -4,8 +4,9 @@
 //
 // This is model data in the Pinocchio sense: built at load, never changed, shared by every
 // stream through shared_ptr<const>. Each stream copies the trees into its PosedCharacter once
-// and only refits them per frame (posed_character.h). It lives beside CharacterModel rather
-// than inside it because only the collision area needs it.
+// and only refits them per frame (posed_character.h); the tet neighbours serve the narrow
+// phase's walks (narrow_phase.h). It lives beside CharacterModel rather than inside it
+// because only the collision area needs it.
 #pragma once
 
 #include <array>
@@ -15,6 +16,7 @@
 #include "core/aura/body_parts.h"
 #include "core/character/character_model.h"
 #include "core/geometry/aabb_tree.h"
+#include "core/geometry/tet_adjacency.h"
 
 namespace aura {
 
@@ -24,6 +26,9 @@ struct CollisionPart {
   // Skin vertex indices (rows [0, num_skin_vertices) of aura.V) whose vertex_part is this
   // part, increasing. These are what the part's inner cylinder bounds.
   std::vector<int> skin_vertices;
+  // The subset of skin_vertices that the frame path locates in the partner's aura
+  // (CollisionModelOptions), increasing.
+  std::vector<int> query_vertices;
   // Tree over `tets` (item k = tets[k]) built on the rest pose, character frame. Only its
   // topology matters at run time: posed copies are refitted (cheaper than rebuilding, see
   // RefitVersusRebuild in tests/collision/posed_character_test.cc for the figures).
@@ -35,6 +40,9 @@ struct CollisionPart {
 
 struct CollisionModel {
   std::array<CollisionPart, kNumBodyParts> parts;
+  // Face neighbours of every aura tet (the whole mesh, across parts), for the narrow
+  // phase's walk from a point's previous tet.
+  TetNeighbors tet_neighbors;
   int num_aura_vertices = 0;
   int num_skin_vertices = 0;
   int num_tets = 0;
@@ -44,9 +52,29 @@ struct CollisionModel {
 
 using CollisionModelPtr = std::shared_ptr<const CollisionModel>;
 
+struct CollisionModelOptions {
+  // Interaction points come from an evenly spread subset of the skin: no two chosen vertices
+  // closer than this at rest (metres; greedy Poisson-disk in vertex order). The solve uses at
+  // most a few hundred points a frame (SessionOptions::max_ik_constraints) while a close
+  // embrace holds thousands, so querying all ~7k vertices mostly buys constraints that are
+  // dropped; 3 cm keeps about a third of the skin (every 6 cm^2 one point) and the narrow
+  // phase costs that much less. 0: every vertex, as in the paper.
+  double query_spacing_m = 0.03;
+  // The hands are sampled finer: their contacts (a handshake, a hand on a shoulder) cover a
+  // few square centimetres, and the fingers are only 2 cm thick. 0: every hand vertex.
+  double hand_query_spacing_m = 0.015;
+};
+
 // Builds the part lists and rest trees of `model.aura` (V, T, num_skin_vertices,
 // rest_signed_distance, vertex_part and tet_part must be filled; asserts otherwise).
 // Allocates; call once per character at load.
-CollisionModelPtr BuildCollisionModel(const CharacterModel& model);
+CollisionModelPtr BuildCollisionModel(const CharacterModel& model,
+                                      const CollisionModelOptions& options = {});
+
+// The vertices of `candidates` (increasing) kept by a greedy Poisson-disk pass at
+// `spacing_m` over their positions in V (rows): a vertex is kept unless an earlier kept one
+// lies within spacing_m. spacing_m <= 0 keeps all. Increasing order.
+std::vector<int> PoissonDiskSubset(const Vertices& V, const std::vector<int>& candidates,
+                                   double spacing_m);
 
 }  // namespace aura

@@ -2,10 +2,12 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <cassert>
 #include <chrono>
+#include <functional>
 
 namespace aura {
 namespace {
@@ -18,36 +20,67 @@ double Seconds(Clock::time_point from, Clock::time_point to) {
 // Skin vertices per task: a query costs ~0.2-2 us, so 256 amortises the task overhead.
 constexpr int kQueryGrain = 256;
 
-// Narrow phase of one direction: the hit of every skin vertex of `skin_model` against the
-// aura parts that the broad phase paired with the vertex's part.
-void LocateSkin(const CharacterModel& skin_model, const PosedCharacter& skin_posed,
-                const CharacterModel& aura_model, const PosedCharacter& aura_posed,
-                const PartPairs& pairs, std::vector<TetHit>* hits) {
+// Narrow phase of one direction by point queries: the hit of every candidate skin vertex of
+// `skin_model` against the aura parts that the broad phase paired with the vertex's part.
+void LocateSkinByQueries(const CharacterModel& skin_model, const PosedCharacter& skin_posed,
+                         const CharacterModel& aura_model, const PosedCharacter& aura_posed,
+                         const PartPairs& pairs, const std::vector<int>& candidates,
+                         std::vector<TetHit>* hits) {
   const AuraMesh& skin_aura = skin_model.aura;
-  tbb::parallel_for(tbb::blocked_range<int>(0, skin_aura.num_skin_vertices, kQueryGrain),
-                    [&](const tbb::blocked_range<int>& range) {
-                      for (int v = range.begin(); v < range.end(); ++v) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidates.size(), kQueryGrain),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t i = range.begin(); i < range.end(); ++i) {
+                        const int v = candidates[i];
                         const uint16_t mask = pairs.aura_parts_of[skin_aura.vertex_part[v]];
-                        (*hits)[v] = mask == 0 ? TetHit()
-                                               : LocateInParts(aura_model.aura, aura_posed, mask,
-                                                               skin_posed.SkinVertex(v));
+                        (*hits)[v] = LocateInParts(aura_model.aura, aura_posed, mask,
+                                                   skin_posed.SkinVertex(v));
                       }
                     });
 }
 
-int CandidateVertices(const CollisionModel& skin_owner, const PartPairs& pairs) {
-  int n = 0;
+// Walks each candidate skin vertex with a tet last frame from that tet (narrow_phase.h) and
+// stores the hits it finds; returns how many.
+int WalkFromPreviousTets(const PosedCharacter& skin_posed, const AuraMesh& aura,
+                         const PosedCharacter& aura_posed, const std::vector<int>& candidates,
+                         const std::vector<int>& previous_tet, std::vector<TetHit>* hits) {
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, candidates.size(), kQueryGrain), 0,
+      [&](const tbb::blocked_range<std::size_t>& range, int walked) {
+        for (std::size_t i = range.begin(); i < range.end(); ++i) {
+          const int v = candidates[i];
+          if (previous_tet[v] < 0) continue;
+          const TetHit hit = WalkToPoint(aura, aura_posed, previous_tet[v], skin_posed.SkinVertex(v));
+          if (hit.found()) {
+            (*hits)[v] = hit;
+            ++walked;
+          }
+        }
+        return walked;
+      },
+      std::plus<int>());
+}
+
+// The query vertices whose part has any aura part to meet, by part then vertex (allocates
+// nothing once `out` has reached the skin's size).
+void CollectCandidates(const CollisionModel& skin_owner, const PartPairs& pairs,
+                       std::vector<int>* out) {
+  out->clear();
   for (int i = 0; i < kNumBodyParts; ++i) {
-    if (pairs.aura_parts_of[i] != 0)
-      n += static_cast<int>(skin_owner.parts[i].skin_vertices.size());
+    if (pairs.aura_parts_of[i] == 0) continue;
+    const std::vector<int>& vertices = skin_owner.parts[i].query_vertices;
+    out->insert(out->end(), vertices.begin(), vertices.end());
   }
-  return n;
 }
 
 }  // namespace
 
-CollisionWorkspace::CollisionWorkspace(int max_points) : max_points_(max_points) {
+CollisionWorkspace::CollisionWorkspace(int max_points, bool temporal_coherence)
+    : max_points_(max_points), temporal_coherence_(temporal_coherence) {
   assert(max_points > 0);
+}
+
+void CollisionWorkspace::Reset() {
+  for (std::vector<TetHit>& h : hits) std::fill(h.begin(), h.end(), TetHit());
 }
 
 void FindInteractionPoints(const CharacterModel& a, const PosedCharacter& pa,
@@ -66,18 +99,37 @@ void FindInteractionPoints(const CharacterModel& a, const PosedCharacter& pa,
     BroadPhase(model[d]->cylinders, posed[d]->joints, model[partner]->cylinders,
                posed[partner]->joints, &ws->pairs[d]);
     stats.part_pairs[d] = ws->pairs[d].count;
-    stats.candidate_vertices[d] = CandidateVertices(posed[d]->collision(), ws->pairs[d]);
+    const int num_skin = model[d]->aura.num_skin_vertices;
+    // First frame (or new characters) only; afterwards the sizes already match.
+    if (static_cast<int>(ws->hits[d].size()) != num_skin) {
+      ws->hits[d].assign(num_skin, TetHit());
+      ws->previous_tet[d].assign(num_skin, -1);
+      ws->candidates[d].reserve(num_skin);
+      ws->unplaced[d].reserve(num_skin);
+    }
+    CollectCandidates(posed[d]->collision(), ws->pairs[d], &ws->candidates[d]);
+    stats.candidate_vertices[d] = static_cast<int>(ws->candidates[d].size());
   }
   const Clock::time_point t1 = Clock::now();
 
   for (int d = 0; d < 2; ++d) {
-    const int partner = 1 - d;
     std::vector<TetHit>& hits = ws->hits[d];
-    // First frame (or new characters) only; afterwards the size already matches.
-    if (static_cast<int>(hits.size()) != model[d]->aura.num_skin_vertices) {
-      hits.assign(model[d]->aura.num_skin_vertices, TetHit());
+    for (std::size_t v = 0; v < hits.size(); ++v) {
+      ws->previous_tet[d][v] = hits[v].tet;
+      hits[v] = TetHit();
     }
-    LocateSkin(*model[d], *posed[d], *model[partner], *posed[partner], ws->pairs[d], &hits);
+    if (ws->temporal_coherence()) {
+      stats.walked_points += WalkFromPreviousTets(*posed[d], model[1 - d]->aura, *posed[1 - d],
+                                                  ws->candidates[d], ws->previous_tet[d], &hits);
+    }
+    ws->unplaced[d].clear();
+    for (int v : ws->candidates[d]) {
+      if (!hits[v].found()) ws->unplaced[d].push_back(v);
+    }
+  }
+  for (int d = 0; d < 2; ++d) {
+    LocateSkinByQueries(*model[d], *posed[d], *model[1 - d], *posed[1 - d], ws->pairs[d],
+                        ws->unplaced[d], &ws->hits[d]);
   }
   const Clock::time_point t2 = Clock::now();
 

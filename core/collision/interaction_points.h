@@ -4,7 +4,8 @@
 //
 // Per frame: PoseCharacter both characters, then FindInteractionPoints. Both directions are
 // found (A's skin in B's aura, B's skin in A's aura). Each skin vertex gives at most one point
-// (narrow_phase.h's rule picks one tet over all candidate parts); skin vertices inside the
+// (narrow_phase.h's rules pick one tet: the walk from the vertex's tet of the previous frame
+// when it succeeds, else the deepest over all candidate parts); skin vertices inside the
 // partner's skin (penetration) are in no aura tet and give none.
 #pragma once
 
@@ -39,28 +40,46 @@ inline constexpr int kDefaultMaxInteractionPoints = 16384;
 struct CollisionStats {
   double pose_s = 0;                // both PoseCharacter calls (FK + skinning + refit), as recorded
   double broad_phase_s = 0;         // both directions
-  double narrow_phase_s = 0;        // both directions: tree queries + barycentric tests
+  double narrow_phase_s = 0;        // both directions: walks, tree queries, point-in-tet tests
   double output_s = 0;              // compaction into `out` and the eq. (10) weights
   std::array<int, 2> part_pairs{};  // per direction, pairs passing the broad phase
-  std::array<int, 2> candidate_vertices{};  // per direction, skin vertices queried
-  int num_points = 0;                       // points written to `out`
+  std::array<int, 2> candidate_vertices{};  // per direction, skin vertices that can be hit
+  int walked_points = 0;  // points found by walking from their previous tet
+  int num_points = 0;     // points written to `out`
   int dropped_points = 0;                   // points found beyond max_points (not written)
 };
 
-// Per-stream buffers of FindInteractionPoints; one per pair of characters being analysed.
+// Per-stream buffers of FindInteractionPoints; one per pair of characters being analysed,
+// which sees their frames in order (each frame's hits start the next frame's walks).
 class CollisionWorkspace {
  public:
-  explicit CollisionWorkspace(int max_points = kDefaultMaxInteractionPoints);
+  // `temporal_coherence`: walk from each vertex's previous tet first (narrow_phase.h); off,
+  // every frame is located from scratch by tree queries.
+  explicit CollisionWorkspace(int max_points = kDefaultMaxInteractionPoints,
+                              bool temporal_coherence = true);
   int max_points() const { return max_points_; }
+  bool temporal_coherence() const { return temporal_coherence_; }
+
+  // Forgets the previous frame (a new clip, a jump in time): the next frame is located from
+  // scratch. Allocation-free.
+  void Reset();
 
   // [d]: direction d, i.e. the skin of character d against the aura of the other.
   std::array<PartPairs, 2> pairs;
-  // [d][v]: the hit of skin vertex v of character d; sized on the first frame.
+  // [d][v]: the hit of skin vertex v of character d this frame, and its tet last frame (-1:
+  // none); sized on the first frame.
   std::array<std::vector<TetHit>, 2> hits;
+  std::array<std::vector<int>, 2> previous_tet;
+  // [d]: the query vertices (collision_model.h) of character d whose part the broad phase
+  // paired with any aura part (the only ones that can be hit), and those of them that the
+  // walks did not place (they query the trees).
+  std::array<std::vector<int>, 2> candidates;
+  std::array<std::vector<int>, 2> unplaced;
   CollisionStats stats;
 
  private:
   int max_points_;
+  bool temporal_coherence_;
 };
 
 // Fills `out` with the interaction points of the posed characters (pa, pb: PoseCharacter of

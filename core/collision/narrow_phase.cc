@@ -10,6 +10,13 @@ namespace {
 // tolerance accepts just outside the face (1e-9 of a >= 1 mm tet is < 1e-6 m).
 constexpr double kQueryPadM = 1e-6;
 
+TetrahedronLocator PosedLocator(const AuraMesh& aura, const PosedCharacter& posed, int t) {
+  const Vertices& X = posed.aura_world;
+  return TetrahedronLocator(X.row(aura.T(t, 0)).transpose(), X.row(aura.T(t, 1)).transpose(),
+                            X.row(aura.T(t, 2)).transpose(), X.row(aura.T(t, 3)).transpose(),
+                            kInsideTolerance);
+}
+
 }  // namespace
 
 bool BetterHit(const TetHit& candidate, const TetHit& best) {
@@ -22,18 +29,35 @@ bool BetterHit(const TetHit& candidate, const TetHit& best) {
 void LocateInPart(const AuraMesh& aura, const PosedCharacter& aura_owner, int part,
                   const Eigen::Vector3d& point_world, TetHit* best) {
   const CollisionPart& cp = aura_owner.collision().parts[part];
-  const Vertices& X = aura_owner.aura_world;
   const Eigen::AlignedBox3d query(point_world.array() - kQueryPadM,
                                   point_world.array() + kQueryPadM);
   aura_owner.part_trees[part].ForEachOverlapping(query, [&](int item) {
-    const int t = cp.tets[item];
     TetHit hit;
-    hit.tet = t;
-    hit.barycentric =
+    hit.tet = cp.tets[item];
+    if (PosedLocator(aura, aura_owner, hit.tet).Locate(point_world, &hit.barycentric) &&
+        BetterHit(hit, *best)) {
+      *best = hit;
+    }
+  });
+}
+
+TetHit WalkToPoint(const AuraMesh& aura, const PosedCharacter& aura_owner, int start_tet,
+                   const Eigen::Vector3d& point_world, int max_steps) {
+  const TetNeighbors& neighbors = aura_owner.collision().tet_neighbors;
+  const Vertices& X = aura_owner.aura_world;
+  int t = start_tet;
+  for (int step = 0; t >= 0; ++step) {
+    const Eigen::Vector4d b =
         Barycentric(point_world, X.row(aura.T(t, 0)).transpose(), X.row(aura.T(t, 1)).transpose(),
                     X.row(aura.T(t, 2)).transpose(), X.row(aura.T(t, 3)).transpose());
-    if (ContainsPoint(hit.barycentric, kInsideTolerance) && BetterHit(hit, *best)) *best = hit;
-  });
+    if (ContainsPoint(b, kInsideTolerance)) return TetHit{t, b};
+    // Non-finite coordinates (a degenerate tet) end the walk.
+    if (step == max_steps || !b.allFinite()) break;
+    int k = 0;
+    b.minCoeff(&k);
+    t = neighbors(t, k);  // across the face opposite vertex k: the side the point is on
+  }
+  return TetHit();
 }
 
 TetHit LocateInParts(const AuraMesh& aura, const PosedCharacter& aura_owner, uint16_t part_mask,

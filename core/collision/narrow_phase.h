@@ -13,6 +13,14 @@
 // barycentric coordinate is largest (the point is deepest inside it, far from its faces) wins;
 // a tie goes to the lower tet index. It is independent of part and traversal order.
 //
+// Temporal coherence: a skin vertex moves little between frames, so each vertex that was in a
+// tet last frame first walks from that tet towards its new position (WalkToPoint: a few
+// point-in-tet tests), and only the vertices whose walk fails query the trees. A point deep in
+// the interaction space lies in dozens of overlapping tet boxes of several parts, so a query
+// there costs hundreds of node visits and ~40 point-in-tet tests. A walked vertex keeps the tet the walk reached even where overlapping tets also hold
+// it: a hysteresis rule (a point stays in the tet it was in rather than jumping to the deepest
+// one), just as exact, and steadier from frame to frame.
+//
 // What is missed: the aura is a shell whose inner hole is the body, so a skin vertex that
 // penetrates the partner's skin is inside no aura tet and yields no interaction point. Tets
 // that skinning inverted are still tested (Barycentric does not depend on orientation);
@@ -49,5 +57,19 @@ void LocateInPart(const AuraMesh& aura, const PosedCharacter& aura_owner, int pa
 // The best hit over every part whose bit is set in `part_mask` (bit j: part j).
 TetHit LocateInParts(const AuraMesh& aura, const PosedCharacter& aura_owner, uint16_t part_mask,
                      const Eigen::Vector3d& point_world);
+
+// The longest walk WalkToPoint takes before giving up (steps across faces): a skin vertex
+// moves up to a few centimetres a frame relative to the partner, a few tets of the aura;
+// past that a query is cheaper than walking on.
+inline constexpr int kMaxWalkSteps = 16;
+
+// Walks the aura of `aura_owner` (posed) from `start_tet` towards `point_world` (metres,
+// world frame) across the face whose barycentric coordinate is most negative, through
+// `aura_owner.collision().tet_neighbors`, for at most `max_steps` steps. Returns the first tet
+// that holds the point (tolerance as above), or a not-found hit when the walk leaves the mesh
+// (the point left the interaction space there, or the way is around the body) or runs out of
+// steps. Allocation-free.
+TetHit WalkToPoint(const AuraMesh& aura, const PosedCharacter& aura_owner, int start_tet,
+                   const Eigen::Vector3d& point_world, int max_steps = kMaxWalkSteps);
 
 }  // namespace aura

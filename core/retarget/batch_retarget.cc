@@ -117,7 +117,7 @@ absl::StatusOr<BatchResult> RunBatchRetarget(const BatchRequest& request,
     if (!request.source_characters[i].empty()) {
       absl::StatusOr<CharacterModelPtr> s = assets->Find(request.source_characters[i]);
       if (!s.ok()) return s.status();
-      source_characters[i] = MakeRuntimeCharacter(*s);
+      source_characters[i] = MakeRuntimeCharacter(*s, request.collision);
       continue;
     }
     if (!family) {
@@ -149,7 +149,7 @@ absl::StatusOr<BatchResult> RunBatchRetarget(const BatchRequest& request,
       fallbacks.push_back(absl::StrCat(i == 0 ? "A" : "B", ": ", best->body.name));
       s = best;
     }
-    source_characters[i] = MakeRuntimeCharacter(*s);
+    source_characters[i] = MakeRuntimeCharacter(*s, request.collision);
   }
 
   // Source motion on the source characters' skeletons.
@@ -256,6 +256,8 @@ absl::StatusOr<BatchResult> RunBatchRetarget(const BatchRequest& request,
   result.report["source_scale_m_per_unit"] = *scale;
   result.report["source_scale_rule"] = scale_rule;
   result.report["frame_time_s"] = frame_time_s;
+  result.report["query_spacing_m"] = {{"body", request.collision.query_spacing_m},
+                                      {"hands", request.collision.hand_query_spacing_m}};
   return result;
 }
 

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "absl/status/statusor.h"
+#include "core/collision/collision_model.h"
 #include "core/retarget/session_options.h"
 
 namespace aura {
@@ -30,6 +31,8 @@ struct BatchRequest {
   int max_frames = 0;   // 0: all
   int frame_step = 1;   // use every n-th source frame
   SessionOptions session;
+  // Which source skin vertices are located in the partner's aura (collision_model.h).
+  CollisionModelOptions collision;
 };
 
 struct BatchResult {

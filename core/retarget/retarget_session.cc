@@ -74,7 +74,7 @@ RetargetSession::RetargetSession(std::array<RuntimeCharacter, 2> sources,
     : sources_(std::move(sources)),
       targets_(std::move(targets)),
       options_(options),
-      collision_(options.max_interaction_points),
+      collision_(options.max_interaction_points, options.temporal_coherence),
       contact_detectors_{FootContactDetector(sources_[0].model->body.skeleton, options.foot_contact),
                          FootContactDetector(sources_[1].model->body.skeleton, options.foot_contact)} {
   const ik::IkOptions ik_options = IkOptionsFor(options_);
@@ -100,6 +100,7 @@ RetargetSession::RetargetSession(std::array<RuntimeCharacter, 2> sources,
 
 void RetargetSession::Reset() {
   has_previous_ = false;
+  collision_.Reset();
   for (auto& d : contact_detectors_) d.Reset();
   for (auto& locked : foot_locked_) locked.fill(false);
 }

@@ -14,9 +14,10 @@ struct RuntimeCharacter {
   CollisionModelPtr collision;
 };
 
-inline RuntimeCharacter MakeRuntimeCharacter(CharacterModelPtr model) {
+inline RuntimeCharacter MakeRuntimeCharacter(CharacterModelPtr model,
+                                             const CollisionModelOptions& options = {}) {
   RuntimeCharacter c{std::move(model), nullptr};
-  c.collision = BuildCollisionModel(*c.model);
+  c.collision = BuildCollisionModel(*c.model, options);
   return c;
 }
 

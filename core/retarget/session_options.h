@@ -33,6 +33,9 @@ struct SessionOptions {
   FootContactThresholds foot_contact;
   // Largest number of interaction points kept per frame (the rest are dropped and counted).
   int max_interaction_points = 4096;
+  // Walk each skin vertex from its tet of the previous frame before the narrow phase proper
+  // (narrow_phase.h): the same points at a fraction of the cost in close contact.
+  bool temporal_coherence = true;
   // Largest number of them that become Es constraints in the solve: a close hug holds a few
   // thousand points, far more than the pose has degrees of freedom, and the solve's cost grows
   // linearly with them. Past this bound an evenly spaced subset is used with its weights

@@ -1,8 +1,8 @@
 # Every *_test.cc in this folder goes into collision_test; test_characters.cc builds the tiny
-# hand-made characters they share. allocation_test.cc replaces operator new and malloc for the
-# whole binary (counting only), which the other tests do not notice.
+# hand-made characters they share; the heap counter serves the allocation test.
 file(GLOB AURA_COLLISION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 aura_test(collision_test SOURCES ${AURA_COLLISION_TESTS} test_characters.cc
+          ${AURA_SOURCE_ROOT}/tests/common/heap_counter.cc
           DEPS aura_collision aura_character NEEDS_CAST)
 # The allocation test arms Eigen's guard; it needs the same Eigen configuration as the library.
 target_compile_definitions(collision_test PRIVATE EIGEN_RUNTIME_NO_MALLOC)

@@ -1,57 +1,27 @@
 // The per-frame path (PoseCharacter x 2 + FindInteractionPoints) allocates nothing after the
-// first frame. Three instruments, because each sees different allocations:
-//  - a counting global operator new (std::vector growth, TBB objects made with new);
-//  - a counting malloc, interposed over glibc's (Eigen's aligned_malloc calls malloc);
+// first frame. Two instruments, because each sees different allocations:
+//  - the heap counter of tests/common (operator new: std::vector growth, TBB objects; and the
+//    malloc family, which Eigen's aligned_malloc ends in);
 //  - Eigen's own guard, set_is_malloc_allowed(false): the library is compiled with
 //    EIGEN_RUNTIME_NO_MALLOC, so in a Debug build any Eigen heap allocation asserts (its
-//    eigen_assert is compiled out in Release, where the malloc counter stands in for it).
-// This translation unit replaces operator new and malloc for the whole test binary; they
-// only count, so the other tests do not notice.
+//    eigen_assert is compiled out in Release, where the heap counter stands in for it).
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <new>
 #include <numbers>
 
 #include "core/collision/interaction_points.h"
 #include "tests/collision/test_characters.h"
-
-namespace {
-std::atomic<long> g_news{0};
-std::atomic<long> g_mallocs{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_news;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  ++g_news;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-
-#if !defined(__SANITIZE_ADDRESS__)
-#define AURA_COUNT_MALLOC 1
-extern "C" void* __libc_malloc(std::size_t);
-extern "C" void* malloc(std::size_t size) {
-  ++g_mallocs;
-  return __libc_malloc(size);
-}
-#endif
+#include "tests/common/heap_counter.h"
 
 namespace aura {
 namespace {
 
 using V3 = Eigen::Vector3d;
+
+// The slabs' 1 cm grid is finer than the default query spacing: locate every vertex.
+const CollisionModelOptions kEveryVertex{0, 0};
 
 // Two facing slabs whose auras hold each other's skin: every skin vertex of both is an
 // interaction point (the worst case for the narrow phase and the output).
@@ -65,8 +35,8 @@ struct FacingSlabs {
 
   FacingSlabs(int n_, int layers, double h)
       : model(testing_collision::MakeSlabCharacter(n_, layers, h)),
-        pa(BuildCollisionModel(model)),
-        pb(BuildCollisionModel(model)),
+        pa(BuildCollisionModel(model, kEveryVertex)),
+        pb(BuildCollisionModel(model, kEveryVertex)),
         spacing(h),
         n(n_) {}
 
@@ -89,14 +59,11 @@ TEST(AllocationTest, SteadyStateFramesAllocateNothing) {
   s.Frame(0);  // the first frame may allocate (TBB threads, the hit buffers, `out`)
   s.Frame(1);
   ASSERT_GT(s.points.size(), 1000u);
-  const long news = g_news, mallocs = g_mallocs;
+  const testing_heap::AllocationCounter allocations;
   Eigen::internal::set_is_malloc_allowed(false);
   for (int f = 2; f < 40; ++f) s.Frame(f);
   Eigen::internal::set_is_malloc_allowed(true);
-  EXPECT_EQ(g_news - news, 0);
-#ifdef AURA_COUNT_MALLOC
-  EXPECT_EQ(g_mallocs - mallocs, 0);
-#endif
+  EXPECT_EQ(allocations.count(), 0);
   EXPECT_EQ(s.ws.stats.dropped_points, 0);
 }
 

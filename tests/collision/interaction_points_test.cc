@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numbers>
 
 #include "core/geometry/tetrahedron.h"
@@ -149,6 +150,79 @@ TEST(InteractionPointsTest, RotatingThePartnerMovesTheTargetPointWithIt) {
     EXPECT_TRUE(TargetInteractionPoint(big_posed, bigger.aura, p)
                     .isApprox(1.5 * TargetInteractionPoint(s.pa, s.model.aura, p), 1e-12));
   }
+}
+
+// Temporal coherence (narrow_phase.h) changes the cost, not the answer: over a sliding
+// contact, the walks from last frame's tets find exactly the vertices that locating from
+// scratch finds, each in a tet that holds it; Reset makes the next frame start from scratch.
+TEST(InteractionPointsTest, WalkingFromThePreviousTetsFindsTheSamePoints) {
+  const CharacterModel slab = testing_collision::MakeSlabCharacter(12, 3, 0.02);
+  const CollisionModelOptions every_vertex{0, 0};
+  PosedCharacter pa(BuildCollisionModel(slab, every_vertex));
+  PosedCharacter pb(BuildCollisionModel(slab, every_vertex));
+  CollisionWorkspace coherent, scratch(kDefaultMaxInteractionPoints, /*temporal_coherence=*/false);
+  std::vector<InteractionPoint> walked_points, scratch_points;
+  int walked = 0;
+  for (int f = 0; f < 20; ++f) {
+    Pose a = Pose::Rest(slab.body.skeleton), b = a;
+    // B is A turned over, its sheet inside A's aura, sliding 3 mm a frame (a sixth of a tet)
+    // and sinking slowly so that vertices move between tets and layers.
+    b.local_rotations[kPelvis] = Eigen::AngleAxisd(std::numbers::pi, V3::UnitX());
+    b.root_position = V3(0.003 * f + 0.0071, 0.05 - 0.001 * f, 12 * 0.02 + 0.0043);
+    PoseCharacter(slab, a, &pa);
+    PoseCharacter(slab, b, &pb);
+    FindInteractionPoints(slab, pa, slab, pb, &coherent, &walked_points);
+    FindInteractionPoints(slab, pa, slab, pb, &scratch, &scratch_points);
+    ASSERT_EQ(walked_points.size(), scratch_points.size()) << "frame " << f;
+    ASSERT_GT(walked_points.size(), 100u);
+    for (std::size_t i = 0; i < walked_points.size(); ++i) {
+      const InteractionPoint& p = walked_points[i];
+      ASSERT_EQ(p.skin_character, scratch_points[i].skin_character);
+      ASSERT_EQ(p.skin_vertex, scratch_points[i].skin_vertex);
+      const PosedCharacter& skin = p.skin_character == 0 ? pa : pb;
+      const PosedCharacter& partner = p.skin_character == 0 ? pb : pa;
+      EXPECT_GE(p.barycentric.minCoeff(), -kInsideTolerance);
+      EXPECT_TRUE(TargetInteractionPoint(partner, slab.aura, p)
+                      .isApprox(skin.SkinVertex(p.skin_vertex), 1e-12));
+    }
+    if (f == 0) {
+      EXPECT_EQ(coherent.stats.walked_points, 0);  // nothing to walk from yet
+    }
+    walked += coherent.stats.walked_points;
+    EXPECT_EQ(scratch.stats.walked_points, 0);
+  }
+  EXPECT_GT(walked, 19 * 100);  // most points were found by walking
+  coherent.Reset();
+  FindInteractionPoints(slab, pa, slab, pb, &coherent, &walked_points);
+  EXPECT_EQ(coherent.stats.walked_points, 0);
+  EXPECT_EQ(walked_points.size(), scratch_points.size());
+}
+
+// The query subset (collision_model.h): a Poisson-disk sample whose kept vertices are at least
+// the spacing apart, and which covers every dropped vertex within the spacing.
+TEST(InteractionPointsTest, QueryVerticesAreAnEvenlySpacedCover) {
+  const CharacterModel slab = testing_collision::MakeSlabCharacter(30, 1, 0.01);
+  std::vector<int> all(static_cast<std::size_t>(slab.aura.num_skin_vertices));
+  for (int v = 0; v < slab.aura.num_skin_vertices; ++v) all[v] = v;
+  const std::vector<int> kept = PoissonDiskSubset(slab.aura.V, all, 0.03);
+  EXPECT_EQ(PoissonDiskSubset(slab.aura.V, all, 0), all);
+  ASSERT_TRUE(std::is_sorted(kept.begin(), kept.end()));
+  // A 31 x 31 sheet at 1 cm: every third row and column is one valid greedy answer (121),
+  // and no 3 cm packing of a 30 cm square holds more than about 2 / sqrt(3) of that.
+  EXPECT_GE(kept.size(), 100u);
+  EXPECT_LE(kept.size(), 150u);
+  const auto dist = [&](int u, int v) { return (slab.aura.V.row(u) - slab.aura.V.row(v)).norm(); };
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    for (std::size_t j = i + 1; j < kept.size(); ++j) EXPECT_GE(dist(kept[i], kept[j]), 0.03 - 1e-12);
+  }
+  for (int v : all) {
+    double nearest = 1e9;
+    for (int u : kept) nearest = std::min(nearest, dist(u, v));
+    EXPECT_LT(nearest, 0.03) << v;
+  }
+  // The model's default keeps such a subset per part; the test characters' parts hold them.
+  const CollisionModelPtr model = BuildCollisionModel(slab);
+  EXPECT_EQ(model->parts[kPartPelvis].query_vertices, kept);
 }
 
 }  // namespace

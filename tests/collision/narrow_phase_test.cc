@@ -132,5 +132,39 @@ TEST(NarrowPhaseTest, PointOnASharedFaceGoesToTheLowerTet) {
   EXPECT_GT(inside.barycentric.minCoeff(), 0);
 }
 
+// WalkToPoint through the Kuhn cube: from any tet to the one that holds the point, and a
+// not-found hit when the point is outside the mesh or the walk is cut short.
+TEST(NarrowPhaseTest, WalkReachesTheTetThatHoldsThePoint) {
+  Vertices V(8, 3);
+  for (int c = 0; c < 8; ++c) V.row(c) << (c & 1), (c >> 1) & 1, (c >> 2) & 1;
+  const std::array<int, 8> corners = {0, 1, 2, 3, 4, 5, 6, 7};
+  const CharacterModel model = MakeCharacter(V, testing_collision::KuhnTets(corners, V), 1,
+                                             Eigen::VectorXd::Zero(8),
+                                             std::vector<int>(8, kPelvis));
+  PosedCharacter posed(BuildCollisionModel(model));
+  PoseCharacter(model, Pose::Rest(model.body.skeleton), &posed);
+  // Points strictly inside one tet each (distinct coordinates, so no shared face).
+  const std::vector<V3> points = {{0.7, 0.5, 0.2}, {0.2, 0.5, 0.7}, {0.5, 0.7, 0.2},
+                                  {0.2, 0.7, 0.5}, {0.7, 0.2, 0.5}, {0.5, 0.2, 0.7}};
+  for (const V3& p : points) {
+    TetHit expected;
+    LocateInPart(model.aura, posed, kPartPelvis, p, &expected);
+    ASSERT_TRUE(expected.found());
+    for (int start = 0; start < 6; ++start) {
+      const TetHit hit = WalkToPoint(model.aura, posed, start, p);
+      ASSERT_TRUE(hit.found()) << p.transpose() << " from " << start;
+      EXPECT_EQ(hit.tet, expected.tet);
+      EXPECT_TRUE(hit.barycentric.isApprox(expected.barycentric, 1e-12));
+    }
+  }
+  // Outside the cube: the walk leaves the mesh through a boundary face.
+  EXPECT_FALSE(WalkToPoint(model.aura, posed, 0, V3(0.5, 0.5, 1.5)).found());
+  // Zero steps: only the start tet is tried.
+  const TetHit first = WalkToPoint(model.aura, posed, 0, points[0], 0);
+  TetHit expected;
+  LocateInPart(model.aura, posed, kPartPelvis, points[0], &expected);
+  EXPECT_EQ(first.found(), expected.tet == 0);
+}
+
 }  // namespace
 }  // namespace aura

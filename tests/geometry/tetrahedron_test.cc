@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <random>
 
 namespace aura {
 namespace {
@@ -76,6 +77,58 @@ TEST(TetrahedronTest, QualityOfRegularAndCornerTetrahedra) {
   // Coplanar points.
   EXPECT_EQ(RadiusEdgeRatio(kO, kX, kY, V3(1, 1, 0)), std::numeric_limits<double>::infinity());
   EXPECT_EQ(MinDihedralAngleDeg(kO, kX, kY, V3(1, 1, 0)), 0.0);
+}
+
+}  // namespace
+}  // namespace aura
+
+namespace aura {
+namespace {
+
+// The locator must give Barycentric + ContainsPoint's answer: same inside/outside decision
+// and the same coordinates, on random points around random (also inverted) tetrahedra.
+TEST(TetrahedronLocatorTest, AgreesWithBarycentricAndContainsPoint) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const auto random_point = [&] { return Eigen::Vector3d(u(rng), u(rng), u(rng)); };
+  int inside = 0, outside = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Eigen::Vector3d a = random_point(), b = random_point(), c = random_point(),
+                          d = random_point();
+    const TetrahedronLocator locator(a, b, c, d, 1e-9);
+    for (int k = 0; k < 10; ++k) {
+      const Eigen::Vector3d p = 0.5 * random_point();
+      const Eigen::Vector4d reference = Barycentric(p, a, b, c, d);
+      Eigen::Vector4d got = Eigen::Vector4d::Constant(-7);
+      const bool located = locator.Locate(p, &got);
+      ASSERT_EQ(located, ContainsPoint(reference, 1e-9)) << trial << " " << k;
+      if (located) {
+        ++inside;
+        EXPECT_TRUE(got.isApprox(reference, 1e-9));
+      } else {
+        ++outside;
+        EXPECT_EQ(got, Eigen::Vector4d::Constant(-7));  // untouched
+      }
+    }
+  }
+  EXPECT_GT(inside, 500);  // both branches were exercised
+  EXPECT_GT(outside, 500);
+}
+
+TEST(TetrahedronLocatorTest, FacesCountWithinTheToleranceAndDegenerateHoldsNothing) {
+  const Eigen::Vector3d o(0, 0, 0), x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
+  Eigen::Vector4d b = Eigen::Vector4d::Zero();
+  const TetrahedronLocator corner(o, x, y, z, 1e-9);
+  EXPECT_TRUE(corner.Locate({0.1, 0.2, 0.3}, &b));
+  EXPECT_TRUE(b.isApprox(Eigen::Vector4d(0.4, 0.1, 0.2, 0.3), 1e-14));
+  EXPECT_TRUE(corner.Locate({0, 0.2, 0.3}, &b));       // on a face
+  EXPECT_TRUE(corner.Locate({-1e-12, 0.2, 0.3}, &b));  // roundoff outside
+  EXPECT_FALSE(corner.Locate({-1e-6, 0.2, 0.3}, &b));
+  const TetrahedronLocator inverted(o, y, x, z, 1e-9);  // same tet, negative orientation
+  EXPECT_TRUE(inverted.Locate({0.1, 0.2, 0.3}, &b));
+  EXPECT_TRUE(b.isApprox(Eigen::Vector4d(0.4, 0.2, 0.1, 0.3), 1e-14));
+  const TetrahedronLocator flat(o, x, y, Eigen::Vector3d(1, 1, 0), 1e-9);
+  EXPECT_FALSE(flat.Locate({0.2, 0.2, 0}, &b));
 }
 
 }  // namespace

@@ -2,25 +2,12 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <numbers>
 #include <random>
 
+#include "tests/common/heap_counter.h"
 #include "tests/geometry/test_meshes.h"
 
-// Counts heap allocations so that a test can prove the queries allocate nothing.
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace aura {
 namespace {
@@ -134,12 +121,12 @@ TEST(TriangleTreeTest, RefitFollowsMovedVertices) {
 TEST(TriangleTreeTest, QueriesAllocateNothing) {
   const TriangleTree tree(UvSphere(V3::Zero(), 0.5, 64, 32));
   volatile double sink = 0;
-  const long before = g_allocations.load();
+  const testing_heap::AllocationCounter allocations;
   for (int i = 0; i < 100; ++i) {
     const V3 p(0.01 * i - 0.5, 0.3, 0.1);
     sink = sink + tree.SignedDistance(p) + tree.ClosestPoint(p).distance + tree.WindingNumber(p);
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(allocations.count(), 0);
 }
 
 TEST(TriangleTreeTest, BoundedQueryReportsFartherThanTheBound) {
@@ -191,9 +178,9 @@ TEST(TriangleTreeTest, RefitMatchesAFreshTreeOnADeformedSphere) {
 TEST(TriangleTreeTest, RefitAllocatesNothing) {
   TriangleTree tree(UvSphere(V3::Zero(), 0.5, 64, 32));
   Vertices moved = UvSphere(V3::Zero(), 0.5, 64, 32).V * 1.1;
-  const long before = g_allocations.load();
+  const testing_heap::AllocationCounter allocations;
   tree.Refit(moved);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(allocations.count(), 0);
 }
 
 }  // namespace

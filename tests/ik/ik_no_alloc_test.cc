@@ -6,10 +6,9 @@
 //     forbidden allocation through eigen_assert, which Release (NDEBUG) compiles out, so this
 //     TU redefines eigen_assert to count failures. The guard only sees Eigen code compiled in
 //     this TU (inline code of our headers), not code compiled into libaura_ik.a.
-//  2. So the library itself is checked by counting every heap allocation of the process while
-//     armed: this test binary interposes malloc/calloc/realloc/free (glibc supports replacing
-//     them; each forwards to __libc_*). operator new and Eigen's aligned_malloc both end in
-//     malloc. Not under AddressSanitizer, which owns malloc.
+//  2. So the library itself is checked by counting every heap allocation of the process
+//     during the solve (tests/common/heap_counter.h: operator new always, the malloc family
+//     except under AddressSanitizer).
 #define EIGEN_RUNTIME_NO_MALLOC
 inline int aura_eigen_assert_failures = 0;
 #define eigen_assert(x)                        \
@@ -25,55 +24,21 @@ inline int aura_eigen_assert_failures = 0;
 #include <random>
 
 #include "core/ik/two_character_ik.h"
+#include "tests/common/heap_counter.h"
 #include "tests/ik/test_character.h"
-
-#if defined(__SANITIZE_ADDRESS__)
-#define AURA_COUNT_MALLOC 0
-#else
-#define AURA_COUNT_MALLOC 1
-#endif
-
-namespace {
-bool g_armed = false;
-long g_allocations = 0;
-}  // namespace
-
-#if AURA_COUNT_MALLOC
-extern "C" {
-void* __libc_malloc(size_t);
-void* __libc_calloc(size_t, size_t);
-void* __libc_realloc(void*, size_t);
-void __libc_free(void*);
-void* malloc(size_t n) {
-  if (g_armed) ++g_allocations;
-  return __libc_malloc(n);
-}
-void* calloc(size_t n, size_t s) {
-  if (g_armed) ++g_allocations;
-  return __libc_calloc(n, s);
-}
-void* realloc(void* p, size_t n) {
-  if (g_armed) ++g_allocations;
-  return __libc_realloc(p, n);
-}
-void free(void* p) { __libc_free(p); }
-}
-#endif
 
 namespace aura::ik {
 namespace {
 
+// Both guards armed for its lifetime; allocations() counts from its construction.
 struct Guard {
   Guard() {
     aura_eigen_assert_failures = 0;
-    g_allocations = 0;
     Eigen::internal::set_is_malloc_allowed(false);
-    g_armed = true;
   }
-  ~Guard() {
-    g_armed = false;
-    Eigen::internal::set_is_malloc_allowed(true);
-  }
+  ~Guard() { Eigen::internal::set_is_malloc_allowed(true); }
+  long allocations() const { return heap.count(); }
+  testing_heap::AllocationCounter heap;
 };
 
 TEST(IkNoAlloc, GuardsAreLive) {
@@ -83,11 +48,11 @@ TEST(IkNoAlloc, GuardsAreLive) {
     Guard guard;
     Eigen::MatrixXd m(20, 20);  // a deliberate allocation
     m.setZero();
-    allocations = g_allocations;
+    allocations = guard.allocations();
     failures = aura_eigen_assert_failures;
   }
   EXPECT_GE(failures, 1);
-  if (AURA_COUNT_MALLOC) {
+  if (testing_heap::CountsMalloc()) {
     EXPECT_GE(allocations, 1);
   }
 }
@@ -117,7 +82,7 @@ TEST(IkNoAlloc, SecondSolveAllocatesNothing) {
   {
     Guard guard;
     s = ik.Solve(constraints, targets, &poses, &previous);
-    allocations = g_allocations;
+    allocations = guard.allocations();
     failures = aura_eigen_assert_failures;
   }
   std::printf("  guarded solve: %d iterations, cost %.4g -> %.4g, %ld heap allocations, %d "

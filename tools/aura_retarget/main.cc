@@ -61,10 +61,18 @@ int main(int argc, char** argv) {
   app.add_option("--lambda-b", request.session.weights.root, "weight of Eb (eq. 12)");
   app.add_option("--lambda-g", request.session.weights.contact, "weight of Eg (eq. 13)");
   app.add_option("--lambda-theta", request.session.weights.joint_angle, "weight of Etheta (eq. 14)");
+  CLI::Option* query_spacing =
+      app.add_option("--query-spacing", request.collision.query_spacing_m,
+                     "spacing in metres of the source skin vertices located in the partner's "
+                     "aura (0.03; hands at half of it; 0 = every vertex)")
+          ->check(CLI::NonNegativeNumber);
   app.add_option("--threads", threads, "worker threads (default: all cores)")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--quiet", quiet, "no progress on stderr");
   CLI11_PARSE(app, argc, argv);
+  if (query_spacing->count() > 0) {
+    request.collision.hand_query_spacing_m = request.collision.query_spacing_m / 2;
+  }
 
   request.source_bvh = {sources[0], sources[1]};
   request.targets = {targets[0], targets[1]};
