@@ -44,7 +44,7 @@ double AddInteractionEnergy(const EnergyContext& ctx,
     } else {
       r = ctx.point_b->Position(*ctx.kin[partner]) - ctx.point_a->Position(*ctx.kin[self]);
     }
-    total += ctx.ne->Add(r, lambda * c.weight, *ctx.row);
+    total += ctx.ne->Add(r, lambda * kPositionEnergyScale * c.weight, *ctx.row);
   }
   return total;
 }

@@ -1,5 +1,5 @@
 // Es, the skin-level spatial relationship (paper eq. 9):
-//   Es = sum_i w_i |p_t,i(q') - x_i(q)|^2
+//   Es = sum_i w_i |p_t,i(q') - x_i(q)|^2, in decimetres (kPositionEnergyScale, ik_types.h)
 // x_i: skin vertex of character c (LBS of its skin, eq. 1, depends on q_c);
 // p_t,i = sum_k b_k x*_k (eq. 7): barycentric point of a tet of the partner's aura, each x*_k
 // an LBS aura vertex (aura weights), depending on the partner's q'. The residual

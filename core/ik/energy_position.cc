@@ -12,7 +12,7 @@ double AddRootEnergy(const EnergyContext& ctx,
     if (ctx.with_jacobian() && col >= 0) ctx.row->PushIdentity(col, 1.0);
     const Eigen::Vector3d r = ctx.kin[c]->joints.world_position[kPelvis] -
                               targets[c]->root_position;
-    total += ctx.ne->Add(r, lambda, *ctx.row);
+    total += ctx.ne->Add(r, lambda * kPositionEnergyScale, *ctx.row);
   }
   return total;
 }
@@ -36,7 +36,8 @@ double AddContactEnergy(const EnergyContext& ctx,
         g = ctx.point_jacobian->AppendPoint(*ctx.point_a, *ctx.kin[c], ctx.cols(c), 1.0,
                                             ctx.row);
       }
-      total += ctx.ne->Add(g - target.position, lambda * target.weight, *ctx.row);
+      total += ctx.ne->Add(g - target.position, lambda * kPositionEnergyScale * target.weight,
+                           *ctx.row);
     }
   }
   return total;

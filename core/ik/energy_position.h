@@ -4,6 +4,7 @@
 //   position of a joint (the ankles/feet in contact; any joint may be targeted). A joint
 //   position is a point rigidly attached to that joint, so its Jacobian is
 //   -[g_i - p_j]_x R_world_j for each proper ancestor j, plus I for the root translation.
+// Both are in decimetres (kPositionEnergyScale, ik_types.h).
 #pragma once
 
 #include <array>

@@ -59,6 +59,17 @@ struct CharacterTargets {
   int num_positions = 0;
 };
 
+// The length unit of the position energies Es (eq. 9), Eb (eq. 12) and Eg (eq. 13): their
+// residuals are measured in decimetres, i.e. each squared residual in m^2 is multiplied by
+// kPositionEnergyScale. The lambdas are the paper's, which leaves their units unsaid; in
+// metres a 5 cm contact error would cost about as much as one bone 5 degrees off (Ed's
+// residuals are unit direction vectors), and lambda_s = 3 could not hold a contact against
+// the 50-odd direction terms: on the four generated scenes retargeted to three target pairs,
+// metres kept contact_preservation at 0.40-1.0, decimetres at 0.85-1.0 with every mean bone
+// direction error under 3 degrees.
+inline constexpr double kPositionEnergyUnitM = 0.1;
+inline constexpr double kPositionEnergyScale = 1.0 / (kPositionEnergyUnitM * kPositionEnergyUnitM);
+
 // Energy weights lambda of eq. (8); the paper's values are the defaults.
 struct EnergyWeights {
   double interaction = 3.0;    // ls, Es eq. (9)

@@ -24,8 +24,12 @@ ik::IkCharacter IkCharacterOf(const CharacterModel& m) {
 // their fingers lie on the partner's surface instead of in it.
 ik::IkOptions SceneIkOptions(const AuthorOptions& o, const SceneScript& script) {
   ik::IkOptions ik;
-  ik.weights.root = 200;      // the script places the pelvis; keep it there
-  ik.weights.contact = 1000;  // feet stay planted
+  // These weights were tuned with the position energies in metres: divided by their scale
+  // (ik_types.h) they keep that balance.
+  constexpr double kMetres = 1.0 / ik::kPositionEnergyScale;
+  ik.weights.interaction *= kMetres;
+  ik.weights.root = 200 * kMetres;      // the script places the pelvis; keep it there
+  ik.weights.contact = 1000 * kMetres;  // feet stay planted
   ik.weights.smoothness = 0.2;
   // Fingers of touching hands hold their shape loosely so they can lie on the partner.
   for (int j = kLeftIndex1; j < kNumJoints; ++j) ik.directions.bone_alpha[j] = 0.2;

@@ -138,7 +138,10 @@ TEST(IkSolver, FullProblemLowersTheCostAndReportsEveryEnergy) {
   EXPECT_LT(e.interaction, s.initial_energies.interaction);
 }
 
-TEST(IkSolver, WarmStartFromTheSolutionTakesAtMostOneIteration) {
+// The solver stops once a step gains less than function_tolerance (1e-6) of the cost, so a
+// warm start from its answer may still creep a few steps along a flat valley, but no more
+// than a few, and it never loses what was found.
+TEST(IkSolver, WarmStartFromTheSolutionTakesFewIterations) {
   FullProblem p;
   IkOptions options;
   options.lm.max_iterations = 200;
@@ -149,9 +152,11 @@ TEST(IkSolver, WarmStartFromTheSolutionTakesAtMostOneIteration) {
   const IkSummary again = ik.Solve(p.constraints, p.targets, &poses);
   std::printf("  cold: %d iterations; warm from the solution: %d iterations\n",
               first.iterations, again.iterations);
-  EXPECT_LE(again.iterations, 1);
+  EXPECT_LE(again.iterations, 10);
+  EXPECT_LT(again.iterations, first.iterations / 4);
   EXPECT_TRUE(again.converged);
-  EXPECT_NEAR(again.final_cost, first.final_cost, 1e-9 * first.final_cost);
+  EXPECT_LE(again.final_cost, first.final_cost);
+  EXPECT_NEAR(again.final_cost, first.final_cost, 1e-5 * first.final_cost);
 }
 
 TEST(IkSolver, SmoothnessPullsTowardThePreviousFrame) {

@@ -1,1 +1,2 @@
-aura_test(retarget_test SOURCES retarget_session_test.cc DEPS aura_retarget NEEDS_CAST)
+aura_test(retarget_test SOURCES retarget_session_test.cc quality_threshold_test.cc
+          DEPS aura_retarget aura_scene NEEDS_CAST)
