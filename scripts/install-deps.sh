@@ -11,7 +11,7 @@ PACKAGES=(
   libceres-dev libtbb-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libtinygltf-dev nlohmann-json3-dev libcli11-dev
-  tetgen libpng-dev
+  tetgen libpng-dev openssl
   assimp-testmodels
   python3-grpcio python3-grpc-tools python3-protobuf
 )

@@ -116,6 +116,7 @@ class AuraEngine : public RetargetSessionEngine {
     options.weights = ik::EnergyWeights{config.weights.interaction, config.weights.direction,
                                         config.weights.root,        config.weights.contact,
                                         config.weights.joint_angle, config.weights.smoothing};
+    options.frame_time_s = config.frame_time_s;
     absl::StatusOr<std::unique_ptr<RetargetSession>> session =
         RetargetSession::Create(sources, targets, options);
     if (!session.ok()) return session.status();

@@ -65,6 +65,7 @@ struct SessionConfig {
   std::array<SourceActorSpec, 2> sources;
   std::array<CharacterModelPtr, 2> targets;  // never null
   SessionWeights weights;
+  double frame_time_s = 1.0 / 30;  // source frame period (SessionOpen.frame_rate_hz)
   std::string label;  // for logs only
 };
 

@@ -139,6 +139,13 @@ absl::Status DecodeSession(const v1::SessionOpen& in, const CharacterRegistry& r
                                               kMaxLabelBytes));
   }
   config->label = in.label();
+  if (in.frame_rate_hz() != 0) {
+    if (!(in.frame_rate_hz() >= 1 && in.frame_rate_hz() <= 1000)) {
+      return SessionError("frame_rate_hz",
+                          absl::StrCat(in.frame_rate_hz(), " is outside 1..1000 (0: 30)"));
+    }
+    config->frame_time_s = 1.0 / in.frame_rate_hz();
+  }
 
   switch (in.overload_policy()) {
     case v1::LATEST_ONLY:

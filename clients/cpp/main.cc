@@ -159,6 +159,7 @@ int main(int argc, char** argv) {
   session.set_overload_policy(flags.policy == "queue" ? aura::v1::QUEUE : aura::v1::LATEST_ONLY);
   session.set_queue_capacity(flags.queue_capacity);
   session.set_label(flags.label);
+  session.set_frame_rate_hz(1.0 / pair->frame_time_s);
   std::array<aura::Skeleton, 2> source_skeletons;
   if (absl::Status s = DescribeSources(flags, *connection, *stub, *pair, targets[0].family,
                                        &session, &source_skeletons);

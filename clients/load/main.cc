@@ -105,6 +105,7 @@ int main(int argc, char** argv) {
   plan.session.set_target_b(targets[1]);
   plan.session.set_overload_policy(policy == "queue" ? aura::v1::QUEUE : aura::v1::LATEST_ONLY);
   plan.session.set_label("aura-load");
+  plan.session.set_frame_rate_hz(plan.fps);
 
   const aura::load::LoadResult result = aura::load::RunLoad(*connection, plan, *poses);
   const nlohmann::json report = aura::load::LoadJson(plan, channel.target, scene_name, result);

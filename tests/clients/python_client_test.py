@@ -87,7 +87,7 @@ class PythonClientTest(unittest.TestCase):
                 names = client.joint_names()
                 self.assertEqual(len(names), 52)
                 session = client.session("average_man", "average_woman", "tall", "short",
-                                         lossless=True)
+                                         lossless=True, fps=clip_a.fps)
                 answers = list(client.retarget(session, client.frames_from_clips(clip_a, clip_b),
                                                timeout_s=300))
             self.assertEqual(len(answers), min(len(clip_a), len(clip_b)))

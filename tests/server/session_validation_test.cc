@@ -41,6 +41,7 @@ TEST(SessionValidation, AcceptsAndAppliesDefaults) {
   EXPECT_EQ(c.weights.smoothing, 0.0);
   EXPECT_EQ(p.overload, StreamPolicy::Overload::kLatestOnly);
   EXPECT_EQ(p.queue_capacity, 1);
+  EXPECT_DOUBLE_EQ(c.frame_time_s, 1.0 / 30);
 }
 
 TEST(SessionValidation, QueuePolicyCapacity) {
@@ -119,6 +120,18 @@ TEST(SessionValidation, LabelLength) {
   v1::SessionOpen s = SessionRequest().session();
   s.set_label(std::string(200, 'l'));
   Expect(s, absl::StatusCode::kInvalidArgument, "session.label: 200 bytes");
+}
+
+TEST(SessionValidation, FrameRate) {
+  v1::SessionOpen s = SessionRequest().session();
+  s.set_frame_rate_hz(120);
+  SessionConfig c;
+  ASSERT_TRUE(Decode(s, &c).ok());
+  EXPECT_DOUBLE_EQ(c.frame_time_s, 1.0 / 120);
+  for (double bad : {0.5, 5000.0, -30.0, std::nan("")}) {
+    s.set_frame_rate_hz(bad);
+    Expect(s, absl::StatusCode::kInvalidArgument, "session.frame_rate_hz: ");
+  }
 }
 
 }  // namespace

@@ -59,11 +59,14 @@ class AuraClient:
         return self._joint_names
 
     @staticmethod
-    def session(source_a, source_b, target_a, target_b, lossless=False, label="python"):
+    def session(source_a, source_b, target_a, target_b, lossless=False, label="python",
+                fps=0.0):
         """A SessionOpen with registered source characters. lossless: QUEUE policy (every frame
-        answered, the sender slowed down); otherwise LATEST_ONLY (real time, drops counted)."""
+        answered, the sender slowed down); otherwise LATEST_ONLY (real time, drops counted).
+        fps: the source's frame rate (foot-contact speeds); 0 lets the server assume 30."""
         s = pb.SessionOpen(target_a=target_a, target_b=target_b, label=label,
-                           overload_policy=pb.QUEUE if lossless else pb.LATEST_ONLY)
+                           overload_policy=pb.QUEUE if lossless else pb.LATEST_ONLY,
+                           frame_rate_hz=fps)
         s.source_a.character = source_a
         s.source_b.character = source_b
         return s

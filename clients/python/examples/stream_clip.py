@@ -29,7 +29,8 @@ def main():
     token = open(args.token_file).read().strip() if args.token_file else None
     clip_a, clip_b = read_canonical_bvh(args.clip_a), read_canonical_bvh(args.clip_b)
     with AuraClient(args.target, token=token) as client:
-        session = client.session(*args.sources, *args.targets, lossless=args.lossless)
+        session = client.session(*args.sources, *args.targets, lossless=args.lossless,
+                                 fps=clip_a.fps)
         latencies_ms = []
         for answer in client.retarget(session, client.frames_from_clips(clip_a, clip_b), fps=clip_a.fps):
             latencies_ms.append((time.monotonic_ns() // 1000 - answer.capture_time_us) / 1e3)
