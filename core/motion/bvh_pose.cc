@@ -1,5 +1,6 @@
 #include "core/motion/bvh_pose.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <numbers>
@@ -68,6 +69,15 @@ Eigen::Vector3d BvhEndSitePosition(const BvhClip& clip, const BvhWorldPose& worl
   const BvhJoint& j = clip.joints[joint];
   if (!j.has_end_site) return world.position[joint];
   return world.position[joint] + world.rotation[joint] * j.end_site;
+}
+
+double BvhLowestHeight(const BvhClip& clip, const BvhWorldPose& world) {
+  double lowest = world.position[0].y();
+  for (size_t j = 0; j < clip.joints.size(); ++j) {
+    lowest = std::min({lowest, world.position[j].y(),
+                       BvhEndSitePosition(clip, world, static_cast<int>(j)).y()});
+  }
+  return lowest;
 }
 
 }  // namespace aura

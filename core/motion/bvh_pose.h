@@ -44,4 +44,8 @@ void BvhForwardKinematics(const BvhClip& clip, const BvhLocalPose& local, BvhWor
 // World position of `joint`'s End Site (the joint's own position if it has none).
 Eigen::Vector3d BvhEndSitePosition(const BvhClip& clip, const BvhWorldPose& world, int joint);
 
+// The lowest height (file units, Y up) of any joint or End Site of `world`: where the floor
+// is under a rest pose.
+double BvhLowestHeight(const BvhClip& clip, const BvhWorldPose& world);
+
 }  // namespace aura

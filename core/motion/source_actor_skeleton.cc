@@ -32,11 +32,7 @@ absl::StatusOr<Skeleton> EstimateSourceActorSkeleton(const BvhClip& clip,
   BvhWorldPose rest;
   BvhRestPose(clip, &local);
   BvhForwardKinematics(clip, local, &rest);
-  double floor = rest.position[0].y();
-  for (size_t j = 0; j < clip.joints.size(); ++j) {
-    floor = std::min(
-        {floor, rest.position[j].y(), BvhEndSitePosition(clip, rest, static_cast<int>(j)).y()});
-  }
+  const double floor = BvhLowestHeight(clip, rest);
   const Eigen::Vector3d origin(rest.position[source.source_joint[kPelvis]].x(), floor,
                                rest.position[source.source_joint[kPelvis]].z());
   Skeleton out;

@@ -227,11 +227,7 @@ double SourceRestStature(const BvhClip& clip, const SourceSkeleton& source) {
   BvhWorldPose world;
   BvhRestPose(clip, &local);
   BvhForwardKinematics(clip, local, &world);
-  double floor = world.position[0].y();
-  for (size_t j = 0; j < clip.joints.size(); ++j) {
-    floor = std::min(
-        {floor, world.position[j].y(), BvhEndSitePosition(clip, world, static_cast<int>(j)).y()});
-  }
+  const double floor = BvhLowestHeight(clip, world);
   const int head = source.source_joint[kHead];
   const BvhJoint& h = clip.joints[head];
   if (h.has_end_site && h.end_site.y() > 0.5 * h.end_site.norm()) {

@@ -69,6 +69,12 @@ TEST(Bvh, ReadsRealWorldFormatting) {
   EXPECT_TRUE(world.position[1].isApprox(Eigen::Vector3d(4.25, 3, 4.5), 1e-12));
   // End Site: the leg's own Y rotation of 45 degrees does not move a point on its Y axis.
   EXPECT_TRUE(BvhEndSitePosition(*clip, world, 1).isApprox(Eigen::Vector3d(4.25, 0, 4.5), 1e-12));
+  EXPECT_NEAR(BvhLowestHeight(*clip, world), 0, 1e-12);  // that End Site is the lowest point
+
+  // At rest the End Site hangs 2 + 3 units below the root.
+  BvhRestPose(*clip, &local);
+  BvhForwardKinematics(*clip, local, &world);
+  EXPECT_NEAR(BvhLowestHeight(*clip, world), -5, 1e-12);
 }
 
 TEST(Bvh, HeaderFrameCountOffByOneIsAWarning) {
