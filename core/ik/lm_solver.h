@@ -37,7 +37,10 @@ struct LmWorkspace {
     h_diagonal.resize(n);
     D.resize(n);
     delta.resize(n);
-    llt = Eigen::LLT<Eigen::MatrixXd, Eigen::Lower>(n);
+    // Sizes the factor's storage once. Factoring I (rather than assigning LLT(n)) also sets
+    // its status: an LLT that was never computed holds an uninitialised status, which copying
+    // it reads (UndefinedBehaviorSanitizer: invalid enum load).
+    llt.compute(Eigen::MatrixXd::Identity(n, n));
   }
 };
 

@@ -63,7 +63,9 @@ absl::StatusOr<JointPositionFitter> JointPositionFitter::Create(const PositionLa
   f.H_.setZero(n, n);
   f.g_.setZero(n);
   f.delta_.setZero(n);
-  f.ldlt_ = Eigen::LDLT<Eigen::MatrixXd>(n);
+  // Sized and given a valid status by factoring I: `f` is returned by value, and copying an
+  // LDLT that was never computed reads its uninitialised status (an invalid enum load).
+  f.ldlt_.compute(Eigen::MatrixXd::Identity(n, n));
   return f;
 }
 
