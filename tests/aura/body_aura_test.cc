@@ -63,7 +63,7 @@ TEST(BodyAura, EveryCastCharacterGetsAPositiveWellShapedAura) {
     // Not degenerate; where a heavy body's armpit or crotch closes, the crease tets are
     // squeezed thin (their volumes stay above the bound).
     EXPECT_GT(m.min_dihedral_deg, 0.02) << m.shape.name;
-    EXPECT_LT(m.fit.seconds, 2.0) << m.shape.name;
+    // m.fit.seconds is timed by aura-bench build, not here (sanitizer builds run slower).
   }
 }
 

@@ -80,7 +80,9 @@ TEST(SignedDistanceGridTest, OffsetSurfaceOfASphereIsTheLargerSphere) {
 // padding, ~2.2 million samples, with the narrow band the offset surface needs. (A sphere is
 // the worst case for exact far samples: its centre is equidistant from every face, which is
 // why exact values everywhere take many times longer here; see the header.)
-TEST(SignedDistanceGridTest, BodySizedNarrowBandGridRunsInAFewSeconds) {
+// The time is printed, not asserted (speed belongs to the benchmarks; a sanitizer build runs
+// several times slower).
+TEST(SignedDistanceGridTest, BodySizedNarrowBandGrid) {
   const TriMesh m = UvSphere(Eigen::Vector3d::Zero(), 1.1, 120, 60);
   ASSERT_EQ(m.F.rows(), 14160);
   const auto start = std::chrono::steady_clock::now();
@@ -89,7 +91,6 @@ TEST(SignedDistanceGridTest, BodySizedNarrowBandGridRunsInAFewSeconds) {
   std::printf("ComputeSignedDistanceGrid: %zu samples, narrow band 0.1 m, %.2f s\n",
               g.NumSamples(), seconds);
   EXPECT_GT(g.NumSamples(), 2000000u);
-  EXPECT_LT(seconds, 5.0);
   // Spot checks against the analytic sphere (sag of 60 stacks: 1.5 mm).
   EXPECT_NEAR(g.Sample(Eigen::Vector3d(1.2, 0, 0)), 0.1, 2e-3);
   EXPECT_NEAR(g.Sample(Eigen::Vector3d(0, 1.05, 0)), -0.05, 2e-3);
