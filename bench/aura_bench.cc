@@ -1,6 +1,6 @@
 // aura-bench: timings of Aura's stages, printed as a table or JSON.
 //
-//   aura-bench frame [--scene hug] [--threads N] [--assets DIR] [--json]
+//   aura-bench frame [--scene hug] [--threads N] [--assets DIR] [--clips DIR] [--json]
 //     the run-time stage per frame on a generated two-person scene (built-in characters):
 //     per-stage times (skinning, broad phase, narrow phase, IK) and per-frame p50/p99, on one
 //     thread and on N threads (default: all cores), with two one-thread baselines of the same
@@ -32,6 +32,8 @@
 #include "core/character/asset_directory.h"
 #include "core/character/character_codec.h"
 #include "core/metrics/timing.h"
+#include "core/motion/bvh.h"
+#include "core/motion/canonical_clip.h"
 #include "core/retarget/retarget_session.h"
 #include "core/scene/scene_author.h"
 #include "core/scene/scene_kind.h"
@@ -232,8 +234,26 @@ nlohmann::json TimeSession(const std::array<RuntimeCharacter, 2>& sources,
           {"per_frame_ms", Percentiles(frame)}};
 }
 
+// The clip pair aura-scene wrote to `dir` (a.bvh, b.bvh) as an authored scene.
+absl::StatusOr<scene::AuthoredScene> ReadClips(const std::string& dir) {
+  scene::AuthoredScene out;
+  for (int i = 0; i < 2; ++i) {
+    const std::string path = (std::filesystem::path(dir) / (i == 0 ? "a.bvh" : "b.bvh")).string();
+    absl::StatusOr<BvhClip> clip = ReadBvhFile(path);
+    if (!clip.ok()) return clip.status();
+    absl::StatusOr<CanonicalMotion> motion = ReadCanonicalClip(*clip);
+    if (!motion.ok()) return motion.status();
+    out.poses[i] = std::move(motion->poses);
+    out.frame_time_s = motion->frame_time_s;
+  }
+  if (out.poses[0].size() != out.poses[1].size()) {
+    return absl::InvalidArgumentError(dir + ": a.bvh and b.bvh differ in length");
+  }
+  return out;
+}
+
 int RunFrameBench(const std::string& scene_name, int threads, const std::string& assets,
-                  bool json) {
+                  const std::string& clips_dir, bool json) {
   const std::optional<scene::SceneKind> kind = scene::SceneKindByName(scene_name);
   if (!kind) {
     std::fprintf(stderr, "aura-bench: unknown scene '%s'\n", scene_name.c_str());
@@ -248,7 +268,8 @@ int RunFrameBench(const std::string& scene_name, int threads, const std::string&
   const std::array<RuntimeCharacter, 2> sources = {character("average_man"),
                                                    character("average_woman")};
   const std::array<RuntimeCharacter, 2> targets = {character("tall"), character("heavy")};
-  absl::StatusOr<scene::AuthoredScene> clip = scene::AuthorScene(*kind, sources);
+  absl::StatusOr<scene::AuthoredScene> clip =
+      clips_dir.empty() ? scene::AuthorScene(*kind, sources) : ReadClips(clips_dir);
   if (!clip.ok()) {
     std::fprintf(stderr, "aura-bench: %s\n", std::string(clip.status().message()).c_str());
     return 1;
@@ -324,9 +345,14 @@ int main(int argc, char** argv) {
   frame->add_option("--threads", threads, "threads for the parallel run (default: all cores)")
       ->check(CLI::NonNegativeNumber);
   frame->add_option("--assets", assets, "asset directory (default: build the cast in memory)");
+  std::string clips;
+  frame->add_option("--clips", clips,
+                    "read the scene from DIR/a.bvh and DIR/b.bvh (aura-scene --out DIR on "
+                    "average_man and average_woman) instead of authoring it")
+      ->check(CLI::ExistingDirectory);
   frame->add_flag("--json", json, "print JSON");
   CLI11_PARSE(app, argc, argv);
   if (*build) return aura::RunBuildBench(json, repeat);
-  if (*frame) return aura::RunFrameBench(scene, threads, assets, json);
+  if (*frame) return aura::RunFrameBench(scene, threads, assets, clips, json);
   return 2;
 }
