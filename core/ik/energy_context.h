@@ -7,10 +7,13 @@
 
 #include "core/ik/ik_types.h"
 #include "core/ik/ik_variables.h"
+#include "core/ik/interaction_moments.h"
 #include "core/ik/normal_equations.h"
 #include "core/ik/point_jacobian.h"
 
 namespace aura::ik {
+
+class ConstraintPoints;
 
 struct EnergyContext {
   std::array<const IkCharacter*, 2> character;
@@ -23,6 +26,9 @@ struct EnergyContext {
   SparseRow3* row;
   BlendedPoint* point_a;
   BlendedPoint* point_b;
+  // Es: the constraints' merged points, and the moments of their rigid chains.
+  const ConstraintPoints* constraint_points;
+  InteractionMoments* moments;
 
   const CharacterColumns& cols(int c) const { return layout->character[c]; }
   bool with_jacobian() const { return ne->with_jacobian(); }

@@ -24,27 +24,65 @@ void TetPoint(const IkCharacter& ch, int tet, const Eigen::Vector4d& bary, Blend
 
 }  // namespace
 
+ConstraintPoints::ConstraintPoints() {
+  // A skin point has at most 4 influences, a tet point at most 16.
+  constexpr int kEntries = kReservedConstraints * (SkinWeights::kMaxInfluences + BlendedPoint::kMaxJoints);
+  joint_.reserve(kEntries);
+  weight_.reserve(kEntries);
+  weighted_rest_.reserve(kEntries);
+  begin_.reserve(2 * kReservedConstraints);
+  end_.reserve(2 * kReservedConstraints);
+}
+
+void ConstraintPoints::Append(const BlendedPoint& p) {
+  begin_.push_back(static_cast<int>(joint_.size()));
+  for (int i = 0; i < p.size; ++i) {
+    joint_.push_back(p.joint[i]);
+    weight_.push_back(p.weight[i]);
+    weighted_rest_.push_back(p.weighted_rest[i]);
+  }
+  end_.push_back(static_cast<int>(joint_.size()));
+}
+
+void ConstraintPoints::Build(const std::array<const IkCharacter*, 2>& characters,
+                             std::span<const InteractionConstraint> constraints) {
+  joint_.clear();
+  weight_.clear();
+  weighted_rest_.clear();
+  begin_.clear();
+  end_.clear();
+  for (const InteractionConstraint& c : constraints) {
+    SkinPoint(*characters[c.character], c.skin_vertex, &scratch_);
+    Append(scratch_);
+    TetPoint(*characters[1 - c.character], c.partner_tet, c.barycentric, &scratch_);
+    Append(scratch_);
+  }
+}
+
 double AddInteractionEnergy(const EnergyContext& ctx,
                             std::span<const InteractionConstraint> constraints, double lambda) {
   if (lambda == 0) return 0;
+  const ConstraintPoints& points = *ctx.constraint_points;
   double total = 0;
-  for (const InteractionConstraint& c : constraints) {
+  std::array<RigidChain, 2> chains;
+  for (int i = 0; i < static_cast<int>(constraints.size()); ++i) {
+    const InteractionConstraint& c = constraints[i];
     const int self = c.character;
     const int partner = 1 - self;
-    SkinPoint(*ctx.character[self], c.skin_vertex, ctx.point_a);
-    TetPoint(*ctx.character[partner], c.partner_tet, c.barycentric, ctx.point_b);
+    const double w = lambda * kPositionEnergyScale * c.weight;
     Eigen::Vector3d r;
     ctx.row->Clear();
     if (ctx.with_jacobian()) {
       const Eigen::Vector3d p = ctx.point_jacobian->AppendPoint(
-          *ctx.point_b, *ctx.kin[partner], ctx.cols(partner), 1.0, ctx.row);
+          points.tet(i), *ctx.kin[partner], ctx.cols(partner), 1.0, ctx.row, &chains[partner]);
       const Eigen::Vector3d x = ctx.point_jacobian->AppendPoint(
-          *ctx.point_a, *ctx.kin[self], ctx.cols(self), -1.0, ctx.row);
+          points.skin(i), *ctx.kin[self], ctx.cols(self), -1.0, ctx.row, &chains[self]);
       r = p - x;
+      ctx.moments->Add(w, chains);
     } else {
-      r = ctx.point_b->Position(*ctx.kin[partner]) - ctx.point_a->Position(*ctx.kin[self]);
+      r = points.tet(i).Position(*ctx.kin[partner]) - points.skin(i).Position(*ctx.kin[self]);
     }
-    total += ctx.ne->Add(r, lambda * kPositionEnergyScale * c.weight, *ctx.row);
+    total += ctx.ne->Add(r, w, *ctx.row);
   }
   return total;
 }

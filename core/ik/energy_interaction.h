@@ -6,16 +6,50 @@
 // r = p_t - x therefore has Jacobian blocks in BOTH characters' columns:
 //   d r / d delta(partner) = + d p_t / d delta,  d r / d delta(c) = - d x / d delta
 // (point_jacobian.h), with up to 4 (skin) and 16 (tet: 4 vertices x 4) influences.
+//
+// The blended points depend on the constraints only, not on the pose, so a solve merges them
+// once (ConstraintPoints) and every linearisation and trial reads them. The H blocks between
+// the points' rigid chains are summed by moments (interaction_moments.h).
 #pragma once
 
 #include <span>
+#include <vector>
 
 #include "core/ik/energy_context.h"
 #include "core/ik/ik_types.h"
 
 namespace aura::ik {
 
-// Adds lambda * Es; returns it. Allocation-free.
+// The skin point x_i and the tet point p_t,i of every constraint, merged per joint.
+class ConstraintPoints {
+ public:
+  // Storage for this many constraints is reserved at construction; Build allocates only for
+  // more.
+  static constexpr int kReservedConstraints = 1024;
+  ConstraintPoints();
+
+  void Build(const std::array<const IkCharacter*, 2>& characters,
+             std::span<const InteractionConstraint> constraints);
+  int size() const { return static_cast<int>(begin_.size() / 2); }
+  // Constraint i's skin point (on its character) and tet point (on the partner).
+  PointInfluences skin(int i) const { return View(2 * i); }
+  PointInfluences tet(int i) const { return View(2 * i + 1); }
+
+ private:
+  void Append(const BlendedPoint& p);
+  PointInfluences View(int k) const {
+    return {end_[k] - begin_[k], joint_.data() + begin_[k], weight_.data() + begin_[k],
+            weighted_rest_.data() + begin_[k]};
+  }
+  std::vector<int> joint_;
+  std::vector<double> weight_;
+  std::vector<Eigen::Vector3d> weighted_rest_;
+  std::vector<int> begin_, end_;  // per point (2 per constraint): range in the arrays above
+  BlendedPoint scratch_;
+};
+
+// Adds lambda * Es; returns it. Allocation-free. ctx.constraint_points must hold `constraints`
+// (Build), and with a Jacobian ctx.moments receives the rigid-chain moments.
 double AddInteractionEnergy(const EnergyContext& ctx,
                             std::span<const InteractionConstraint> constraints, double lambda);
 

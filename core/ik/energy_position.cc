@@ -33,7 +33,7 @@ double AddContactEnergy(const EnergyContext& ctx,
       if (ctx.with_jacobian()) {
         ctx.point_a->Clear();
         ctx.point_a->Add(j, 1.0, skeleton.rest_positions.row(j).transpose());
-        g = ctx.point_jacobian->AppendPoint(*ctx.point_a, *ctx.kin[c], ctx.cols(c), 1.0,
+        g = ctx.point_jacobian->AppendPoint(ctx.point_a->view(), *ctx.kin[c], ctx.cols(c), 1.0,
                                             ctx.row);
       }
       total += ctx.ne->Add(g - target.position, lambda * kPositionEnergyScale * target.weight,

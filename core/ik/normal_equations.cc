@@ -89,8 +89,10 @@ double NormalEquations::Add(const Eigen::Vector3d& r_in, double w, const SparseR
     const int ca = row.col[a];
     const SparseRow3::Kind ka = row.kind[a];
     const double wsa = w * row.scale[a];
+    const bool rigid_a = row.rigid[a];
     for (int ib = ia; ib < row.size; ++ib) {
       const int b = order[ib];
+      if (rigid_a && row.rigid[b]) continue;
       const SparseRow3::Kind kb = row.kind[b];
       double* block = h + static_cast<Eigen::Index>(row.col[b]) * n + ca;  // column-major
       const double ab = wsa * row.scale[b];

@@ -32,26 +32,32 @@ struct SparseRow3 {
   std::array<double, kMaxBlocks> scale;              // kSkew: a; kScaledIdentity: s
   std::array<Eigen::Vector3d, kMaxBlocks> lever;     // kSkew: l (block = a [l]_x)
   std::array<Eigen::Matrix3d, kMaxBlocks> general;   // kGeneral: the block
+  // Blocks whose products with each other reach H another way (InteractionMoments, by
+  // moments over all constraints): Add skips the H pairs of two rigid blocks, nothing else.
+  std::array<bool, kMaxBlocks> rigid;
 
   void Clear() { size = 0; }
   // The caller guarantees `column` is not already present (blocks never merge).
-  void PushSkew(int column, double a, const Eigen::Vector3d& l) {
+  void PushSkew(int column, double a, const Eigen::Vector3d& l, bool is_rigid = false) {
     col[size] = column;
     kind[size] = kSkew;
     scale[size] = a;
     lever[size] = l;
+    rigid[size] = is_rigid;
     ++size;
   }
-  void PushIdentity(int column, double s) {
+  void PushIdentity(int column, double s, bool is_rigid = false) {
     col[size] = column;
     kind[size] = kScaledIdentity;
     scale[size] = s;
+    rigid[size] = is_rigid;
     ++size;
   }
   void PushGeneral(int column, const Eigen::Matrix3d& b) {
     col[size] = column;
     kind[size] = kGeneral;
     general[size] = b;
+    rigid[size] = false;
     ++size;
   }
   Eigen::Matrix3d Dense(int i) const;  // the block as a matrix
@@ -72,7 +78,8 @@ class NormalEquations {
   // translation); needed by Finish and the recorder, ignored without Jacobian.
   void Begin(bool with_jacobian);
   Eigen::Matrix<double, 3, Eigen::Dynamic>& block_rotation() { return block_rotation_; }
-  // Adds one residual (J w.r.t. omega); returns its cost w |r|^2.
+  // Adds one residual (J w.r.t. omega); returns its cost w |r|^2. H gets every block pair
+  // but those of two rigid blocks (SparseRow3::rigid), which the caller adds itself.
   double Add(const Eigen::Vector3d& r, double w, const SparseRow3& row);
   // Maps H and g from omega to the solver's increments delta.
   void Finish();

@@ -23,7 +23,7 @@ void BlendedPoint::Add(int j, double w, const Eigen::Vector3d& rest) {
   ++size;
 }
 
-Eigen::Vector3d BlendedPoint::Position(const CharacterKinematics& kin) const {
+Eigen::Vector3d PointInfluences::Position(const CharacterKinematics& kin) const {
   Eigen::Vector3d x = Eigen::Vector3d::Zero();
   for (int i = 0; i < size; ++i) {
     const Eigen::Affine3d& T = kin.world_from_rest[joint[i]];
@@ -33,10 +33,10 @@ Eigen::Vector3d BlendedPoint::Position(const CharacterKinematics& kin) const {
   return x;
 }
 
-Eigen::Vector3d PointJacobian::AppendPoint(const BlendedPoint& point,
+Eigen::Vector3d PointJacobian::AppendPoint(const PointInfluences& point,
                                            const CharacterKinematics& kin,
                                            const CharacterColumns& cols, double scale,
-                                           SparseRow3* row) {
+                                           SparseRow3* row, RigidChain* rigid) {
   int num_touched = 0;
   double total_weight = 0;
   Eigen::Vector3d x = Eigen::Vector3d::Zero();
@@ -52,18 +52,35 @@ Eigen::Vector3d PointJacobian::AppendPoint(const BlendedPoint& point,
         touched_[num_touched++] = j;
         c_[j].setZero();
         s_[j] = 0;
+        count_[j] = 0;
       }
       c_[j] += y;
       s_[j] += w;
+      ++count_[j];
+    }
+  }
+  // The rigid chain: the joints on every influence's chain (the lca and its ancestors).
+  if (rigid != nullptr) {
+    rigid->lca = -1;
+    rigid->point = x;
+    rigid->weight_sum = total_weight;
+    if (point.size > 0) {
+      int j = point.joint[0];
+      while (count_[j] != point.size) j = kJointParents[j];
+      rigid->lca = j;
     }
   }
   for (int t = 0; t < num_touched; ++t) {
     const int j = touched_[t];
     is_touched_[j] = false;
     if (cols.rotation[j] < 0) continue;
-    row->PushSkew(cols.rotation[j], -scale, c_[j] - s_[j] * kin.joints.world_position[j]);
+    const bool on_rigid_chain = rigid != nullptr && count_[j] == point.size;
+    row->PushSkew(cols.rotation[j], -scale, c_[j] - s_[j] * kin.joints.world_position[j],
+                  on_rigid_chain);
   }
-  if (cols.translation >= 0) row->PushIdentity(cols.translation, scale * total_weight);
+  if (cols.translation >= 0) {
+    row->PushIdentity(cols.translation, scale * total_weight, rigid != nullptr);
+  }
   return x;
 }
 

@@ -21,6 +21,7 @@
 #include <Eigen/Geometry>
 
 #include "core/ik/ik_variables.h"
+#include "core/ik/interaction_moments.h"
 #include "core/ik/normal_equations.h"
 #include "core/skeleton/skeleton.h"
 
@@ -31,6 +32,17 @@ struct CharacterKinematics {
   JointTransforms joints;
   SkinningTransforms world_from_rest;
   void Update(const Skeleton& skeleton, const Pose& pose);  // allocation-free
+};
+
+// The influences of a blended point, one per joint: (joint, sum w, sum w X) over the
+// point's (joint, weight w, rest point X) terms on that joint. A view into its storage.
+struct PointInfluences {
+  int size = 0;
+  const int* joint = nullptr;
+  const double* weight = nullptr;
+  const Eigen::Vector3d* weighted_rest = nullptr;  // rest frame, metres
+  // World position under `kin`.
+  Eigen::Vector3d Position(const CharacterKinematics& kin) const;
 };
 
 // A point blended from up to 16 (joint, weight, rest point) influences; influences on the same
@@ -44,17 +56,20 @@ struct BlendedPoint {
 
   void Clear() { size = 0; }
   void Add(int j, double w, const Eigen::Vector3d& rest);
-  // World position under `kin`.
-  Eigen::Vector3d Position(const CharacterKinematics& kin) const;
+  PointInfluences view() const { return {size, joint.data(), weight.data(), weighted_rest.data()}; }
+  Eigen::Vector3d Position(const CharacterKinematics& kin) const { return view().Position(kin); }
 };
 
 // Per-joint scratch for the chain walks, reused across points (no allocation).
 class PointJacobian {
  public:
   // Pushes scale * d x / d delta of `point` into `row` (rotation blocks of active joints and
-  // the root translation block). Returns the world position of the point.
-  Eigen::Vector3d AppendPoint(const BlendedPoint& point, const CharacterKinematics& kin,
-                              const CharacterColumns& cols, double scale, SparseRow3* row);
+  // the root translation block). Returns the world position of the point. With `rigid`:
+  // also reports the point's rigid chain (interaction_moments.h) and flags the blocks on it
+  // (and the translation) as rigid in `row`.
+  Eigen::Vector3d AppendPoint(const PointInfluences& point, const CharacterKinematics& kin,
+                              const CharacterColumns& cols, double scale, SparseRow3* row,
+                              RigidChain* rigid = nullptr);
   // Pushes scale * d a / d delta of the axis a = R_world(frame_joint) u (given as `axis`).
   static void AppendAxis(int frame_joint, const Eigen::Vector3d& axis,
                          const CharacterKinematics& kin, const CharacterColumns& cols,
@@ -63,6 +78,7 @@ class PointJacobian {
  private:
   std::array<Eigen::Vector3d, kNumJoints> c_;
   std::array<double, kNumJoints> s_;
+  std::array<int, kNumJoints> count_;  // influences whose chain holds the joint
   std::array<int, kNumJoints> touched_;
   std::array<bool, kNumJoints> is_touched_{};
 };

@@ -70,11 +70,14 @@ double TwoCharacterIk::Accumulate(const Frame& frame, const std::array<Pose, 2>&
                           &ws_.point_jacobian,
                           &ws_.row,
                           &ws_.point_a,
-                          &ws_.point_b};
+                          &ws_.point_b,
+                          &ws_.constraint_points,
+                          &ws_.moments};
   const EnergyWeights& w = options_.weights;
   const std::array<const CharacterTargets*, 2> t = {&(*frame.targets)[0], &(*frame.targets)[1]};
   ne->Begin(with_jacobian);
   if (with_jacobian) {
+    ws_.moments.Begin();
     Eigen::Matrix<double, 3, Eigen::Dynamic>& T = ne->block_rotation();
     for (int c = 0; c < 2; ++c) {
       const CharacterColumns& cols = layout_.character[c];
@@ -100,6 +103,7 @@ double TwoCharacterIk::Accumulate(const Frame& frame, const std::array<Pose, 2>&
     costs->smoothness = AddSmoothnessEnergy(
         ctx, {&(*frame.previous)[0], &(*frame.previous)[1]}, w.smoothness);
   }
+  if (with_jacobian) ws_.moments.Emit(layout_, {&kin[0].joints, &kin[1].joints}, ne);
   ne->Finish();
   return ne->cost;
 }
@@ -112,6 +116,7 @@ IkSummary TwoCharacterIk::Solve(std::span<const InteractionConstraint> constrain
     summary.termination = IkTermination::kInvalidInput;
     return summary;
   }
+  ws_.constraint_points.Build({&characters_[0], &characters_[1]}, constraints);
   ws_.pose = *poses;
   LmProblem problem(this, Frame{constraints, &targets, previous}, &summary.initial_energies);
   const LmResult r = SolveLevenbergMarquardt(options_.lm, &problem, &ws_.normal, &ws_.lm);
@@ -133,6 +138,7 @@ EnergyCosts TwoCharacterIk::Evaluate(std::span<const InteractionConstraint> cons
                                      JacobianRecorder* recorder) {
   std::array<CharacterKinematics, 2>& kin = ws_.trial_kin;
   for (int c = 0; c < 2; ++c) kin[c].Update(characters_[c].skeleton, poses[c]);
+  ws_.constraint_points.Build({&characters_[0], &characters_[1]}, constraints);
   EnergyCosts costs;
   ws_.normal.set_recorder(recorder);
   Accumulate(Frame{constraints, &targets, previous}, poses, kin, &ws_.normal, with_jacobian,

@@ -153,15 +153,13 @@ TEST(IkJacobian, AllEnergiesWithFrozenJoints) {
   EXPECT_LT(JacobianError(f, EnergyWeights{1, 1, 1, 1, 1, 1}, c, options), 1e-6);
 }
 
-// The assembled normal equations (block-structured products, world-to-local mapping in
-// Finish) equal J^T J and J^T r of the dense recorded Jacobian.
-TEST(IkJacobian, NormalEquationsEqualDenseProducts) {
+// The assembled normal equations (block-structured products, rigid-chain moments of Es,
+// world-to-local mapping in Finish) equal J^T J and J^T r of the dense recorded Jacobian.
+void ExpectNormalEquationsEqualDenseProducts(int num_constraints, const IkOptions& options,
+                                             unsigned seed) {
   Fixture f;
-  std::mt19937 rng(8);
-  const auto c = testing::RandomConstraints(f.a, f.b, 30, &rng);
-  IkOptions options;
-  options.weights = EnergyWeights{3, 1, 0.3, 0.5, 0.1, 0.2};
-  options.optimize_joint[1][kHead] = false;  // a hole in the layout
+  std::mt19937 rng(seed);
+  const auto c = testing::RandomConstraints(f.a, f.b, num_constraints, &rng);
   TwoCharacterIk ik(f.a.View(), f.b.View(), options);
   JacobianRecorder rec;
   const EnergyCosts e = ik.Evaluate(c, f.targets, f.poses, &f.previous, true, &rec);
@@ -175,9 +173,33 @@ TEST(IkJacobian, NormalEquationsEqualDenseProducts) {
   const Eigen::MatrixXd JtJ = J.transpose() * J;
   const Eigen::MatrixXd H = ik.normal_equations().H;
   const Eigen::MatrixXd diff = (JtJ - H).triangularView<Eigen::Lower>();
-  EXPECT_LT(diff.cwiseAbs().maxCoeff(), 1e-12 * std::max(1.0, JtJ.cwiseAbs().maxCoeff()));
-  EXPECT_LT((J.transpose() * r - ik.normal_equations().g).cwiseAbs().maxCoeff(), 1e-12);
+  const double scale = std::max(1.0, JtJ.cwiseAbs().maxCoeff());
+  std::printf("  %d constraints, %d unknowns: max |H - J^T J| / max |J^T J| = %.2e\n",
+              num_constraints, n, diff.cwiseAbs().maxCoeff() / scale);
+  EXPECT_LT(diff.cwiseAbs().maxCoeff(), 1e-12 * scale);
+  EXPECT_LT((J.transpose() * r - ik.normal_equations().g).cwiseAbs().maxCoeff(),
+            1e-12 * std::max(1.0, (J.transpose() * r).cwiseAbs().maxCoeff()));
   EXPECT_NEAR(r.squaredNorm(), e.Total(), 1e-12 * e.Total());
+}
+
+TEST(IkJacobian, NormalEquationsEqualDenseProducts) {
+  IkOptions options;
+  options.weights = EnergyWeights{3, 1, 0.3, 0.5, 0.1, 0.2};
+  options.optimize_joint[1][kHead] = false;  // a hole in the layout
+  ExpectNormalEquationsEqualDenseProducts(30, options, 8);
+}
+
+// Many constraints share rigid chains (the moments' buckets fill up), frozen fingers cut
+// chains short, and one character has no root translation.
+TEST(IkJacobian, NormalEquationsEqualDenseProductsWithManyConstraintsAndFrozenJoints) {
+  IkOptions options;
+  options.weights = EnergyWeights{3, 1, 0.3, 0.5, 0.1, 0};
+  for (auto& character : options.optimize_joint) {
+    for (int j = kLeftIndex1; j < kNumJoints; ++j) character[j] = false;
+  }
+  options.optimize_joint[0][kSpine2] = false;  // an lca that is not a variable
+  options.optimize_root_translation[0] = false;
+  ExpectNormalEquationsEqualDenseProducts(400, options, 9);
 }
 
 }  // namespace
