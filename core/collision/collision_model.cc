@@ -72,6 +72,14 @@ CollisionModelPtr BuildCollisionModel(const CharacterModel& model,
   for (int v = 0; v < aura.num_skin_vertices; ++v) {
     out->parts[aura.vertex_part[v]].skin_vertices.push_back(v);
   }
+  for (CollisionPart& part : out->parts) {
+    for (int t : part.tets) {
+      for (int k = 0; k < 4; ++k) part.aura_vertices.push_back(aura.T(t, k));
+    }
+    std::sort(part.aura_vertices.begin(), part.aura_vertices.end());
+    part.aura_vertices.erase(std::unique(part.aura_vertices.begin(), part.aura_vertices.end()),
+                             part.aura_vertices.end());
+  }
   for (int p = 0; p < kNumBodyParts; ++p) {
     CollisionPart& part = out->parts[p];
     const bool hand = p == kPartLeftHand || p == kPartRightHand;

@@ -29,6 +29,9 @@ struct CollisionPart {
   // The subset of skin_vertices that the frame path locates in the partner's aura
   // (CollisionModelOptions), increasing.
   std::vector<int> query_vertices;
+  // Every aura vertex of `tets` (rows of aura.V), increasing: what posing this part's
+  // sub-mesh has to skin.
+  std::vector<int> aura_vertices;
   // Tree over `tets` (item k = tets[k]) built on the rest pose, character frame. Only its
   // topology matters at run time: posed copies are refitted (cheaper than rebuilding, see
   // RefitVersusRebuild in tests/collision/posed_character_test.cc for the figures).

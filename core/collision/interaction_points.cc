@@ -5,6 +5,7 @@
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <chrono>
 #include <functional>
@@ -40,8 +41,11 @@ void LocateSkinByQueries(const CharacterModel& skin_model, const PosedCharacter&
 
 // Walks each candidate skin vertex with a tet last frame from that tet (narrow_phase.h) and
 // stores the hits it finds; returns how many.
-int WalkFromPreviousTets(const PosedCharacter& skin_posed, const AuraMesh& aura,
-                         const PosedCharacter& aura_posed, const std::vector<int>& candidates,
+// The walk stays in the aura parts the broad phase paired with the vertex's part, as the
+// queries do (and only those are posed).
+int WalkFromPreviousTets(const CharacterModel& skin_model, const PosedCharacter& skin_posed,
+                         const AuraMesh& aura, const PosedCharacter& aura_posed,
+                         const PartPairs& pairs, const std::vector<int>& candidates,
                          const std::vector<int>& previous_tet, std::vector<TetHit>* hits) {
   return tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, candidates.size(), kQueryGrain), 0,
@@ -49,7 +53,9 @@ int WalkFromPreviousTets(const PosedCharacter& skin_posed, const AuraMesh& aura,
         for (std::size_t i = range.begin(); i < range.end(); ++i) {
           const int v = candidates[i];
           if (previous_tet[v] < 0) continue;
-          const TetHit hit = WalkToPoint(aura, aura_posed, previous_tet[v], skin_posed.SkinVertex(v));
+          const uint16_t mask = pairs.aura_parts_of[skin_model.aura.vertex_part[v]];
+          const TetHit hit = WalkToPoint(aura, aura_posed, previous_tet[v],
+                                         skin_posed.SkinVertex(v), kMaxWalkSteps, mask);
           if (hit.found()) {
             (*hits)[v] = hit;
             ++walked;
@@ -83,15 +89,13 @@ void CollisionWorkspace::Reset() {
   for (std::vector<TetHit>& h : hits) std::fill(h.begin(), h.end(), TetHit());
 }
 
-void FindInteractionPoints(const CharacterModel& a, const PosedCharacter& pa,
-                           const CharacterModel& b, const PosedCharacter& pb,
-                           CollisionWorkspace* ws, std::vector<InteractionPoint>* out) {
+void FindInteractionPoints(const CharacterModel& a, PosedCharacter* pa, const CharacterModel& b,
+                           PosedCharacter* pb, CollisionWorkspace* ws,
+                           std::vector<InteractionPoint>* out) {
   const std::array<const CharacterModel*, 2> model = {&a, &b};
-  const std::array<const PosedCharacter*, 2> posed = {&pa, &pb};
+  const std::array<PosedCharacter*, 2> posed = {pa, pb};
   CollisionStats& stats = ws->stats;
   stats = CollisionStats();
-  stats.pose_s = pa.times.fk_s + pa.times.skinning_s + pa.times.refit_s + pb.times.fk_s +
-                 pb.times.skinning_s + pb.times.refit_s;
 
   const Clock::time_point t0 = Clock::now();
   for (int d = 0; d < 2; ++d) {
@@ -110,6 +114,19 @@ void FindInteractionPoints(const CharacterModel& a, const PosedCharacter& pa,
     CollectCandidates(posed[d]->collision(), ws->pairs[d], &ws->candidates[d]);
     stats.candidate_vertices[d] = static_cast<int>(ws->candidates[d].size());
   }
+  const Clock::time_point t_broad = Clock::now();
+
+  // What the narrow phase reads of each character: the aura parts paired with the partner's
+  // skin, and its own candidate skin vertices (a no-op where PoseCharacter posed it all).
+  for (int c = 0; c < 2; ++c) {
+    uint16_t parts = 0;
+    for (uint16_t mask : ws->pairs[1 - c].aura_parts_of) parts |= mask;
+    PoseParts(*model[c], parts, ws->candidates[c], posed[c]);
+    stats.posed_parts[c] = std::popcount(posed[c]->posed_parts);
+  }
+  for (const PosedCharacter* p : posed) {
+    stats.pose_s += p->times.fk_s + p->times.skinning_s + p->times.refit_s;
+  }
   const Clock::time_point t1 = Clock::now();
 
   for (int d = 0; d < 2; ++d) {
@@ -119,8 +136,9 @@ void FindInteractionPoints(const CharacterModel& a, const PosedCharacter& pa,
       hits[v] = TetHit();
     }
     if (ws->temporal_coherence()) {
-      stats.walked_points += WalkFromPreviousTets(*posed[d], model[1 - d]->aura, *posed[1 - d],
-                                                  ws->candidates[d], ws->previous_tet[d], &hits);
+      stats.walked_points += WalkFromPreviousTets(*model[d], *posed[d], model[1 - d]->aura,
+                                                  *posed[1 - d], ws->pairs[d], ws->candidates[d],
+                                                  ws->previous_tet[d], &hits);
     }
     ws->unplaced[d].clear();
     for (int v : ws->candidates[d]) {
@@ -174,7 +192,8 @@ void FindInteractionPoints(const CharacterModel& a, const PosedCharacter& pa,
   }
   stats.num_points = static_cast<int>(out->size());
   const Clock::time_point t3 = Clock::now();
-  stats.broad_phase_s = Seconds(t0, t1);
+  stats.broad_phase_s = Seconds(t0, t_broad);
+  stats.lazy_pose_s = Seconds(t_broad, t1);
   stats.narrow_phase_s = Seconds(t1, t2);
   stats.output_s = Seconds(t2, t3);
 }

@@ -2,7 +2,8 @@
 // skin vertex of one character that lies inside a tet of the other's posed aura, with the tet,
 // its barycentric coordinates (eq. 6) and the weight of eq. (10) for the IK's E_s (eq. 9).
 //
-// Per frame: PoseCharacter both characters, then FindInteractionPoints. Both directions are
+// Per frame: PoseJoints (or PoseCharacter) both characters, then FindInteractionPoints, which
+// poses the parts it reads (posed_character.h) after the broad phase. Both directions are
 // found (A's skin in B's aura, B's skin in A's aura). Each skin vertex gives at most one point
 // (narrow_phase.h's rules pick one tet: the walk from the vertex's tet of the previous frame
 // when it succeeds, else the deepest over all candidate parts); skin vertices inside the
@@ -38,12 +39,15 @@ struct InteractionPoint {
 inline constexpr int kDefaultMaxInteractionPoints = 16384;
 
 struct CollisionStats {
-  double pose_s = 0;                // both PoseCharacter calls (FK + skinning + refit), as recorded
+  double pose_s = 0;       // posing both characters this frame (FK + skinning + refit), as
+                           // recorded in their PoseTimes, lazy posing included
+  double lazy_pose_s = 0;  // of which the posing FindInteractionPoints did (PoseParts)
   double broad_phase_s = 0;         // both directions
   double narrow_phase_s = 0;        // both directions: walks, tree queries, point-in-tet tests
   double output_s = 0;              // compaction into `out` and the eq. (10) weights
   std::array<int, 2> part_pairs{};  // per direction, pairs passing the broad phase
   std::array<int, 2> candidate_vertices{};  // per direction, skin vertices that can be hit
+  std::array<int, 2> posed_parts{};         // per character, aura parts posed after the call
   int walked_points = 0;  // points found by walking from their previous tet
   int num_points = 0;     // points written to `out`
   int dropped_points = 0;                   // points found beyond max_points (not written)
@@ -82,14 +86,15 @@ class CollisionWorkspace {
   bool temporal_coherence_;
 };
 
-// Fills `out` with the interaction points of the posed characters (pa, pb: PoseCharacter of
-// a, b this frame), direction 0 first, then by increasing skin vertex. Allocation-free after
-// the first frame: `out` is reserved to max_points once and never grows; points past that are
-// dropped from the end of that order (counted in stats.dropped_points), and N_part counts
-// only the points kept. `ws->stats` is overwritten.
-void FindInteractionPoints(const CharacterModel& a, const PosedCharacter& pa,
-                           const CharacterModel& b, const PosedCharacter& pb,
-                           CollisionWorkspace* ws, std::vector<InteractionPoint>* out);
+// Fills `out` with the interaction points of the posed characters (pa, pb: PoseJoints or
+// PoseCharacter of a, b this frame; the parts the narrow phase reads are posed here), direction
+// 0 first, then by increasing skin vertex. Allocation-free after the first frame: `out` is
+// reserved to max_points once and never grows; points past that are dropped from the end of
+// that order (counted in stats.dropped_points), and N_part counts only the points kept.
+// `ws->stats` is overwritten.
+void FindInteractionPoints(const CharacterModel& a, PosedCharacter* pa, const CharacterModel& b,
+                           PosedCharacter* pb, CollisionWorkspace* ws,
+                           std::vector<InteractionPoint>* out);
 
 // Paper eq. (7): p_t = sum_k b_k x*_k, the point with the same tet and barycentric
 // coordinates in `partner_target`'s posed aura (metres, world frame). `topology`: the

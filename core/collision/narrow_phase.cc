@@ -42,11 +42,11 @@ void LocateInPart(const AuraMesh& aura, const PosedCharacter& aura_owner, int pa
 }
 
 TetHit WalkToPoint(const AuraMesh& aura, const PosedCharacter& aura_owner, int start_tet,
-                   const Eigen::Vector3d& point_world, int max_steps) {
+                   const Eigen::Vector3d& point_world, int max_steps, uint16_t part_mask) {
   const TetNeighbors& neighbors = aura_owner.collision().tet_neighbors;
   const Vertices& X = aura_owner.aura_world;
   int t = start_tet;
-  for (int step = 0; t >= 0; ++step) {
+  for (int step = 0; t >= 0 && (part_mask & (1u << aura.tet_part[t])); ++step) {
     const Eigen::Vector4d b =
         Barycentric(point_world, X.row(aura.T(t, 0)).transpose(), X.row(aura.T(t, 1)).transpose(),
                     X.row(aura.T(t, 2)).transpose(), X.row(aura.T(t, 3)).transpose());

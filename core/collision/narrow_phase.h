@@ -65,11 +65,13 @@ inline constexpr int kMaxWalkSteps = 16;
 
 // Walks the aura of `aura_owner` (posed) from `start_tet` towards `point_world` (metres,
 // world frame) across the face whose barycentric coordinate is most negative, through
-// `aura_owner.collision().tet_neighbors`, for at most `max_steps` steps. Returns the first tet
-// that holds the point (tolerance as above), or a not-found hit when the walk leaves the mesh
-// (the point left the interaction space there, or the way is around the body) or runs out of
-// steps. Allocation-free.
+// `aura_owner.collision().tet_neighbors`, for at most `max_steps` steps, only through tets of
+// the parts in `part_mask` (bit j: part j; those must be posed). Returns the first tet that
+// holds the point (tolerance as above), or a not-found hit when the walk leaves the mesh (the
+// point left the interaction space there, or the way is around the body) or those parts, or
+// runs out of steps. Allocation-free.
 TetHit WalkToPoint(const AuraMesh& aura, const PosedCharacter& aura_owner, int start_tet,
-                   const Eigen::Vector3d& point_world, int max_steps = kMaxWalkSteps);
+                   const Eigen::Vector3d& point_world, int max_steps = kMaxWalkSteps,
+                   uint16_t part_mask = 0xFFFF);
 
 }  // namespace aura

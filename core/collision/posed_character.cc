@@ -3,6 +3,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cassert>
 #include <chrono>
 
@@ -18,16 +19,112 @@ double Seconds(Clock::time_point from, Clock::time_point to) {
 // small while still splitting a 20k-vertex aura across the cores.
 constexpr int kSkinGrain = 1024;
 
+// Paper eq. (1) for one aura row (the loop of SkinVertices, linear_blend.h, which takes whole
+// matrices).
+inline Eigen::Vector3d SkinRow(const AuraMesh& aura, const SkinningTransforms& xf, int v) {
+  const Eigen::Vector3d x = aura.V.row(v).transpose();
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int k = 0; k < SkinWeights::kMaxInfluences; ++k) {
+    const double w = aura.weights.weights(v, k);
+    if (w == 0) break;  // sorted decreasing: the rest are zero too
+    sum.noalias() += w * (xf[aura.weights.joints(v, k)] * x);
+  }
+  return sum;
+}
+
+// Tet boxes and tree refit of the parts in `mask`, one task per part: the refits are
+// independent, and a tet's box only needs its four posed vertices.
+void RefitParts(const AuraMesh& aura, uint16_t mask, PosedCharacter* posed) {
+  tbb::parallel_for(0, kNumBodyParts, [&](int p) {
+    if (!(mask & (1u << p))) return;
+    const std::vector<int>& tets = posed->collision().parts[p].tets;
+    const Vertices& X = posed->aura_world;
+    posed->part_trees[p].RefitInPlace([&](int k, Eigen::AlignedBox3d* box) {
+      const int t = tets[k];
+      box->min() = box->max() = X.row(aura.T(t, 0)).transpose();
+      for (int c = 1; c < 4; ++c) box->extend(X.row(aura.T(t, c)).transpose());
+    });
+  });
+}
+
 }  // namespace
 
 PosedCharacter::PosedCharacter(CollisionModelPtr collision) : collision_(std::move(collision)) {
   assert(collision_ && "PosedCharacter: null collision model");
   aura_world.setZero(collision_->num_aura_vertices, 3);
   for (int p = 0; p < kNumBodyParts; ++p) {
-    const CollisionPart& part = collision_->parts[p];
-    part_tet_boxes[p].assign(part.tets.size(), Eigen::AlignedBox3d());
-    part_trees[p] = part.rest_tree;  // the topology, copied once; refitted every frame
+    part_trees[p] = collision_->parts[p].rest_tree;  // the topology, copied once; refitted every frame
   }
+  rows_.reserve(collision_->num_aura_vertices);
+  row_frame_.assign(collision_->num_aura_vertices, 0);
+}
+
+void PoseJoints(const CharacterModel& model, const Pose& pose, PosedCharacter* posed) {
+  const Clock::time_point t0 = Clock::now();
+  ForwardKinematics(model.body.skeleton, pose, &posed->joints);
+  ComputeSkinningTransforms(model.body.skeleton, posed->joints, &posed->world_from_rest);
+  posed->posed_parts = 0;
+  posed->skin_posed = false;
+  if (++posed->frame_ == 0) {  // wrapped: forget every row's frame
+    std::fill(posed->row_frame_.begin(), posed->row_frame_.end(), 0);
+    posed->frame_ = 1;
+  }
+  posed->times = {Seconds(t0, Clock::now()), 0, 0};
+}
+
+void PoseParts(const CharacterModel& model, uint16_t part_mask,
+               std::span<const int> skin_vertices, PosedCharacter* posed) {
+  const AuraMesh& aura = model.aura;
+  const Clock::time_point t0 = Clock::now();
+  const uint16_t new_parts = part_mask & static_cast<uint16_t>(~posed->posed_parts);
+  // The rows to skin, each once: parts share their border vertices.
+  std::vector<int>& rows = posed->rows_;
+  std::vector<uint32_t>& row_frame = posed->row_frame_;
+  const uint32_t frame = posed->frame_;
+  rows.clear();
+  const auto want = [&](int v) {
+    if (row_frame[v] == frame) return;
+    row_frame[v] = frame;
+    rows.push_back(v);
+  };
+  for (int p = 0; p < kNumBodyParts; ++p) {
+    if (new_parts & (1u << p)) {
+      for (int v : posed->collision().parts[p].aura_vertices) want(v);
+    }
+  }
+  if (!posed->skin_posed) {
+    for (int v : skin_vertices) want(v);
+  }
+  const SkinningTransforms& xf = posed->world_from_rest;
+  Vertices& out = posed->aura_world;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rows.size(), kSkinGrain),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t i = range.begin(); i < range.end(); ++i) {
+                        out.row(rows[i]) = SkinRow(aura, xf, rows[i]).transpose();
+                      }
+                    });
+  const Clock::time_point t1 = Clock::now();
+  if (new_parts != 0) RefitParts(aura, new_parts, posed);
+  posed->posed_parts |= new_parts;
+  posed->times.skinning_s += Seconds(t0, t1);
+  posed->times.refit_s += Seconds(t1, Clock::now());
+}
+
+void PoseRemainder(const CharacterModel& model, PosedCharacter* posed) {
+  const AuraMesh& aura = model.aura;
+  const SkinningTransforms& xf = posed->world_from_rest;
+  const std::vector<uint32_t>& row_frame = posed->row_frame_;
+  const uint32_t frame = posed->frame_;
+  Vertices& out = posed->aura_world;
+  tbb::parallel_for(tbb::blocked_range<int>(0, aura.NumVertices(), kSkinGrain),
+                    [&](const tbb::blocked_range<int>& range) {
+                      for (int v = range.begin(); v < range.end(); ++v) {
+                        if (row_frame[v] != frame) out.row(v) = SkinRow(aura, xf, v).transpose();
+                      }
+                    });
+  RefitParts(aura, static_cast<uint16_t>(~posed->posed_parts), posed);
+  posed->posed_parts = kAllParts;
+  posed->skin_posed = true;
 }
 
 void PoseCharacter(const CharacterModel& model, const Pose& pose, PosedCharacter* posed) {
@@ -35,45 +132,22 @@ void PoseCharacter(const CharacterModel& model, const Pose& pose, PosedCharacter
   assert(aura.NumVertices() == posed->collision().num_aura_vertices &&
          aura.NumTets() == posed->collision().num_tets &&
          "PoseCharacter: workspace built for another character");
-  const Clock::time_point t0 = Clock::now();
-  ForwardKinematics(model.body.skeleton, pose, &posed->joints);
-  ComputeSkinningTransforms(model.body.skeleton, posed->joints, &posed->world_from_rest);
+  PoseJoints(model, pose, posed);
   const Clock::time_point t1 = Clock::now();
-
-  // Paper eq. (1), the loop of SkinVertices (linear_blend.h) over a range of rows: that
-  // function takes whole matrices, and we need row ranges for the parallel split.
   const SkinningTransforms& xf = posed->world_from_rest;
   Vertices& out = posed->aura_world;
   tbb::parallel_for(tbb::blocked_range<int>(0, aura.NumVertices(), kSkinGrain),
                     [&](const tbb::blocked_range<int>& range) {
                       for (int v = range.begin(); v < range.end(); ++v) {
-                        const Eigen::Vector3d x = aura.V.row(v).transpose();
-                        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-                        for (int k = 0; k < SkinWeights::kMaxInfluences; ++k) {
-                          const double w = aura.weights.weights(v, k);
-                          if (w == 0) break;  // sorted decreasing: the rest are zero too
-                          sum.noalias() += w * (xf[aura.weights.joints(v, k)] * x);
-                        }
-                        out.row(v) = sum.transpose();
+                        out.row(v) = SkinRow(aura, xf, v).transpose();
                       }
                     });
   const Clock::time_point t2 = Clock::now();
-
-  // One task per part: the 16 refits are independent, and a tet's box only needs its four
-  // posed vertices.
-  tbb::parallel_for(0, kNumBodyParts, [&](int p) {
-    const CollisionPart& part = posed->collision().parts[p];
-    std::vector<Eigen::AlignedBox3d>& boxes = posed->part_tet_boxes[p];
-    for (std::size_t k = 0; k < part.tets.size(); ++k) {
-      const int t = part.tets[k];
-      Eigen::AlignedBox3d box;
-      for (int c = 0; c < 4; ++c) box.extend(out.row(aura.T(t, c)).transpose());
-      boxes[k] = box;
-    }
-    posed->part_trees[p].Refit(boxes);  // copy-assigns into the tree's equal-sized buffer
-  });
-  const Clock::time_point t3 = Clock::now();
-  posed->times = {Seconds(t0, t1), Seconds(t1, t2), Seconds(t2, t3)};
+  RefitParts(aura, kAllParts, posed);
+  posed->posed_parts = kAllParts;
+  posed->skin_posed = true;
+  posed->times.skinning_s = Seconds(t1, t2);
+  posed->times.refit_s = Seconds(t2, Clock::now());
 }
 
 }  // namespace aura

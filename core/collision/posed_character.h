@@ -6,10 +6,17 @@
 // Model/workspace split: the CharacterModel and CollisionModel are shared and immutable; a
 // PosedCharacter belongs to one stream and is sized once, at construction, so PoseCharacter
 // allocates nothing (tested with Eigen's malloc guard and a counting operator new).
+//
+// Lazy posing: the frame path needs only the aura parts that the broad phase pairs and the
+// skin vertices it locates (a hand on a shoulder: two or three of the 16 parts), so it calls
+// PoseJoints, then PoseParts for what the collision needs; PoseCharacter poses everything.
+// posed_parts and skin_posed say which rows of aura_world are current.
 #pragma once
 
 #include <Eigen/Geometry>
 #include <array>
+#include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/character/character_model.h"
@@ -46,21 +53,48 @@ class PosedCharacter {
   auto skin_world() const { return aura_world.topRows(collision_->num_skin_vertices); }
   Eigen::Vector3d SkinVertex(int v) const { return aura_world.row(v).transpose(); }
 
-  // Per part: posed box of each tet of CollisionPart::tets (same order), and the part's tree
-  // (a copy of rest_tree, refitted to those boxes).
-  std::array<std::vector<Eigen::AlignedBox3d>, kNumBodyParts> part_tet_boxes;
+  // Per part: the part's tree (a copy of rest_tree; item k is CollisionPart::tets[k]),
+  // refitted to the posed tets' boxes.
   std::array<AabbTree, kNumBodyParts> part_trees;
+
+  // Bit j: part j's aura vertices (CollisionPart::aura_vertices) are posed and its tree is
+  // refitted, for the joints above. skin_posed: every skin row is posed.
+  uint16_t posed_parts = 0;
+  bool skin_posed = false;
 
   PoseTimes times;
 
  private:
+  friend void PoseJoints(const CharacterModel&, const Pose&, PosedCharacter*);
+  friend void PoseParts(const CharacterModel&, uint16_t, std::span<const int>, PosedCharacter*);
+  friend void PoseRemainder(const CharacterModel&, PosedCharacter*);
   CollisionModelPtr collision_;
+  // PoseParts' rows to skin, and the pose (frame) each row was last skinned for.
+  std::vector<int> rows_;
+  std::vector<uint32_t> row_frame_;
+  uint32_t frame_ = 0;
 };
 
-// Poses `model` (whose collision data `posed` was built with): FK -> skinning matrices -> LBS
-// of the aura (paper eq. 1, parallel over vertices with oneTBB) -> per-part tet boxes and
-// tree refit (parallel over parts). Allocation-free. `pose`: root position in metres, world
-// frame; rotations as in skeleton.h.
+inline constexpr uint16_t kAllParts = 0xFFFF;
+static_assert(kNumBodyParts == 16, "kAllParts has one bit per part");
+
+// Forward kinematics and skinning matrices of `pose` (root position in metres, world frame;
+// rotations as in skeleton.h); no vertex is posed yet. Allocation-free.
+void PoseJoints(const CharacterModel& model, const Pose& pose, PosedCharacter* posed);
+
+// After PoseJoints: skins the aura vertices of the parts in `part_mask` that are not posed yet
+// and refits their trees, and skins the skin rows `skin_vertices` (each row at most once per
+// pose, whichever call asks first). Parallel with oneTBB; allocation-free.
+void PoseParts(const CharacterModel& model, uint16_t part_mask,
+               std::span<const int> skin_vertices, PosedCharacter* posed);
+
+// After PoseJoints (and any PoseParts): poses every row and part not posed yet, so the whole
+// aura and skin are current. Allocation-free.
+void PoseRemainder(const CharacterModel& model, PosedCharacter* posed);
+
+// Poses all of `model` (whose collision data `posed` was built with): FK -> skinning
+// matrices -> LBS of the whole aura (paper eq. 1, parallel over vertices with oneTBB) -> every
+// part's tet boxes and tree refit (parallel over parts). Allocation-free.
 void PoseCharacter(const CharacterModel& model, const Pose& pose, PosedCharacter* posed);
 
 }  // namespace aura

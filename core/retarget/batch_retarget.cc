@@ -196,6 +196,7 @@ absl::StatusOr<BatchResult> RunBatchRetarget(const BatchRequest& request,
     const double frame_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start)
             .count();
+    (*session)->PoseWholeSources();  // the skin meter reads every source vertex
     for (int i = 0; i < 2; ++i) {
       out_poses[i].push_back(r.target[i]);
       skins[i] = (*session)->posed_source(i).skin_world();

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "absl/strings/str_cat.h"
+#include "core/geometry/tetrahedron.h"
 #include "core/ik/pose_blend.h"
 
 namespace aura {
@@ -20,6 +21,10 @@ ik::IkCharacter IkCharacterOf(const CharacterModel& m) {
 }
 
 bool IsFingerJoint(int joint) { return joint >= kLeftIndex1; }
+
+// Skin in skin shallower than this is contact, not penetration: touching skins overlap by a
+// few millimetres in the source clips too, and pushing those apart costs contact.
+constexpr double kPenetrationToleranceM = 0.003;
 
 ik::IkOptions IkOptionsFor(const SessionOptions& options) {
   ik::IkOptions ik;
@@ -144,12 +149,14 @@ void RetargetSession::BuildTargets(const std::array<Pose, 2>& source_poses) {
 const FrameResult& RetargetSession::Process(const std::array<Pose, 2>& source_poses) {
   const auto start = Clock::now();
   result_.times = StageTimes{};
+  // The joints only: FindInteractionPoints skins the aura parts and skin vertices it reads.
   for (int i = 0; i < 2; ++i) {
-    PoseCharacter(*sources_[i].model, source_poses[i], posed_sources_[i].get());
+    PoseJoints(*sources_[i].model, source_poses[i], posed_sources_[i].get());
   }
-  result_.times.skinning_s = SecondsSince(start);
-  FindInteractionPoints(*sources_[0].model, *posed_sources_[0], *sources_[1].model,
-                        *posed_sources_[1], &collision_, &points_);
+  const double joints_s = SecondsSince(start);
+  FindInteractionPoints(*sources_[0].model, posed_sources_[0].get(), *sources_[1].model,
+                        posed_sources_[1].get(), &collision_, &points_);
+  result_.times.skinning_s = joints_s + collision_.stats.lazy_pose_s;
   result_.times.broad_phase_s = collision_.stats.broad_phase_s;
   result_.times.narrow_phase_s = collision_.stats.narrow_phase_s + collision_.stats.output_s;
   result_.interaction_points = static_cast<int>(points_.size());
@@ -194,6 +201,23 @@ const FrameResult& RetargetSession::Process(const std::array<Pose, 2>& source_po
     }
     result_.ik = ik_->Solve(constraints_, ik_targets_, &solution_,
                             has_previous_ ? &previous_ : nullptr);
+    // Contacts the solve pushed through the partner (session_options.h).
+    result_.penetrating_constraints = 0;
+    for (int round = 0; round < options_.penetration_rounds && options_.penetration_reweight > 1 &&
+                        !constraints_.empty();
+         ++round) {
+      const int inside = ReweightPenetratingConstraints();
+      if (round == 0) result_.penetrating_constraints = inside;
+      if (inside == 0) break;
+      const ik::IkSummary again = ik_->Solve(constraints_, ik_targets_, &solution_,
+                                             has_previous_ ? &previous_ : nullptr);
+      result_.ik.iterations += again.iterations;
+      result_.ik.accepted_steps += again.accepted_steps;
+      result_.ik.final_cost = again.final_cost;
+      result_.ik.final_energies = again.final_energies;
+      result_.ik.termination = again.termination;
+      result_.ik.converged = again.converged;
+    }
     if (has_previous_ && options_.temporal_blend < 1) {
       for (int i = 0; i < 2; ++i) {
         ik::BlendPoses(previous_[i], solution_[i], options_.temporal_blend, &solution_[i]);
@@ -212,6 +236,51 @@ const FrameResult& RetargetSession::Process(const std::array<Pose, 2>& source_po
   }
   result_.times.total_s = SecondsSince(start);
   return result_;
+}
+
+int RetargetSession::ReweightPenetratingConstraints() {
+  for (int i = 0; i < 2; ++i) {
+    const Skeleton& skeleton = targets_[i].model->body.skeleton;
+    ForwardKinematics(skeleton, solution_[i], &scratch_joints_);
+    ComputeSkinningTransforms(skeleton, scratch_joints_, &target_skinning_[i]);
+  }
+  // Paper eq. (1) for one aura row of target i (skin rows are the skin).
+  const auto skinned = [&](int i, int v) {
+    const AuraMesh& aura = targets_[i].model->aura;
+    const Eigen::Vector3d x = aura.V.row(v).transpose();
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (int k = 0; k < SkinWeights::kMaxInfluences; ++k) {
+      const double w = aura.weights.weights(v, k);
+      if (w == 0) break;
+      sum.noalias() += w * (target_skinning_[i][aura.weights.joints(v, k)] * x);
+    }
+    return sum;
+  };
+  // A contact arriving from far (S near 1, eq. 10) weighs almost nothing, so a penetrating
+  // constraint is raised to at least the mean weight before the factor.
+  double mean_weight = 0;
+  for (const ik::InteractionConstraint& c : constraints_) mean_weight += c.weight;
+  mean_weight /= static_cast<double>(constraints_.size());
+  int inside = 0;
+  for (ik::InteractionConstraint& c : constraints_) {
+    const int partner = 1 - c.character;
+    const AuraMesh& aura = targets_[partner].model->aura;
+    std::array<Eigen::Vector3d, 4> y;
+    for (int k = 0; k < 4; ++k) y[k] = skinned(partner, aura.T(c.partner_tet, k));
+    const Eigen::Vector4d b = Barycentric(skinned(c.character, c.skin_vertex), y[0], y[1], y[2], y[3]);
+    // The aura's rest distance to the skin is linear over the tet: below zero is inside.
+    double sd = 0;
+    for (int k = 0; k < 4; ++k) sd += b[k] * aura.rest_signed_distance[aura.T(c.partner_tet, k)];
+    if (sd < -kPenetrationToleranceM) {
+      c.weight = std::max(c.weight, mean_weight) * options_.penetration_reweight;
+      ++inside;
+    }
+  }
+  return inside;
+}
+
+void RetargetSession::PoseWholeSources() {
+  for (int i = 0; i < 2; ++i) PoseRemainder(*sources_[i].model, posed_sources_[i].get());
 }
 
 void RetargetSession::MeasureInteractionError() {

@@ -28,7 +28,8 @@ namespace aura {
 
 // Wall time of one frame's stages, seconds.
 struct StageTimes {
-  double skinning_s = 0;      // posing both sources (FK, LBS of skin and aura, tree refit)
+  double skinning_s = 0;      // posing both sources (FK; LBS and tree refit of the parts the
+                              // narrow phase reads)
   double broad_phase_s = 0;   // cylinder pairs
   double narrow_phase_s = 0;  // point-in-tet queries and eq. (10) weights
   double ik_s = 0;            // targets, constraints and the LM solve
@@ -40,6 +41,7 @@ struct FrameResult {
   std::array<Pose, 2> target;          // the applied target poses (after interpolation)
   int interaction_points = 0;          // points used this frame (both directions)
   int dropped_points = 0;              // points past max_interaction_points
+  int penetrating_constraints = 0;     // reweighted and solved again (penetration_reweight)
   ik::IkSummary ik;                    // default-initialised for the naive method
   std::array<std::array<bool, kFootJoints.size()>, 2> foot_contact{};  // per source actor
   StageTimes times;
@@ -61,6 +63,10 @@ class RetargetSession {
   // With options.measure_interaction_error: |p_t,i - x_i| per point, metres, aligned with
   // points(); and the posed targets.
   std::span<const double> point_errors_m() const { return point_errors_m_; }
+  // The frame path poses only the parts of the sources that the collision reads
+  // (posed_character.h); PoseWholeSources poses the rest of this frame's sources, for
+  // measurements that need whole skins.
+  void PoseWholeSources();
   const PosedCharacter& posed_source(int i) const { return *posed_sources_[i]; }
   const PosedCharacter& posed_target(int i) const { return *posed_targets_[i]; }
   const RuntimeCharacter& source(int i) const { return sources_[i]; }
@@ -77,6 +83,9 @@ class RetargetSession {
   // source rotations, root scaled by the pelvis-height ratio.
   void NaivePose(int i, const Pose& source, Pose* out) const;
   void BuildTargets(const std::array<Pose, 2>& source_poses);
+  // Multiplies the weight of every constraint whose target skin vertex is below the partner
+  // target's skin at solution_ (SessionOptions::penetration_reweight); returns how many.
+  int ReweightPenetratingConstraints();
   void MeasureInteractionError();
 
   std::array<RuntimeCharacter, 2> sources_, targets_;
@@ -96,6 +105,7 @@ class RetargetSession {
   std::array<double, 2> naive_scale_{};           // target / source rest pelvis height
   std::array<Pose, 2> solution_, previous_;
   JointTransforms scratch_joints_;
+  std::array<SkinningTransforms, 2> target_skinning_;
   bool has_previous_ = false;
   FrameResult result_;
 };

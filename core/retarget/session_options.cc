@@ -45,6 +45,12 @@ std::string SessionOptions::Validate() const {
   if (!(frame_time_s > 0 && frame_time_s < 1)) {
     err << "frame_time_s = " << frame_time_s << " must be in (0, 1) s; ";
   }
+  if (!(penetration_reweight >= 1 && penetration_reweight <= 1e6)) {
+    err << "penetration_reweight = " << penetration_reweight << " must be in [1, 1e6]; ";
+  }
+  if (penetration_rounds < 0 || penetration_rounds > 10) {
+    err << "penetration_rounds = " << penetration_rounds << " must be in [0, 10]; ";
+  }
   if (max_ik_constraints < 0) {
     err << "max_ik_constraints = " << max_ik_constraints << " must be >= 0; ";
   }

@@ -41,6 +41,16 @@ struct SessionOptions {
   // linearly with them. Past this bound an evenly spaced subset is used with its weights
   // scaled up so that Es keeps its magnitude. 0: all.
   int max_ik_constraints = 600;
+  // Contacts the solve pushed through the partner: after the solve, each Es constraint whose
+  // target skin vertex lies more than 3 mm below the partner target's skin (by the aura's rest
+  // signed distance, linear over the constraint's tet at the solved poses) gets the weight
+  // max(w, mean w) times this, and the frame is solved again, warm-started. A least-squares
+  // compromise otherwise lets a hand sink a centimetre or two into a bigger partner as it
+  // arrives or leaves. It trades contact for depth (a handshake onto short + thin: contact
+  // 0.955 -> 0.90, penetration 1.07 -> 0.90 cm at 8), so it is off by default. 1: off.
+  double penetration_reweight = 1.0;
+  // Re-solves per frame at most (each reweights what is still inside).
+  int penetration_rounds = 1;
   // Solve the finger joints too. Off: they follow the source's finger rotations, which cuts
   // the unknowns from 318 to 138 (the dense solve is ~10x cheaper).
   bool solve_fingers = false;

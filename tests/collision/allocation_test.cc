@@ -50,7 +50,7 @@ struct FacingSlabs {
     b.root_position = V3(0.37 * spacing + s, 0.55 * 3 * spacing, n * spacing + 0.41 * spacing);
     PoseCharacter(model, a, &pa);
     PoseCharacter(model, b, &pb);
-    FindInteractionPoints(model, pa, model, pb, &ws, &points);
+    FindInteractionPoints(model, &pa, model, &pb, &ws, &points);
   }
 };
 

@@ -72,7 +72,7 @@ TEST(CastIntegrationTest, HandOnPartnerShoulderAt05mAndNothingAt3m) {
   PoseCharacter(*man, PartnerPose(s, 0.5), &pb);
   const Pose pose_a = HandOnShoulder(s, pb.joints);
   PoseCharacter(*man, pose_a, &pa);
-  FindInteractionPoints(*man, pa, *man, pb, &ws, &points);
+  FindInteractionPoints(*man, &pa, *man, &pb, &ws, &points);
 
   int hand_on_shoulder = 0;
   for (const InteractionPoint& p : points) {
@@ -103,7 +103,7 @@ TEST(CastIntegrationTest, HandOnPartnerShoulderAt05mAndNothingAt3m) {
   for (int f = 0; f < kFrames; ++f) {
     PoseCharacter(*man, pose_a, &pa);
     PoseCharacter(*man, pose_b, &pb);
-    FindInteractionPoints(*man, pa, *man, pb, &ws, &points);
+    FindInteractionPoints(*man, &pa, *man, &pb, &ws, &points);
   }
   const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / kFrames;
   std::printf(
@@ -114,9 +114,60 @@ TEST(CastIntegrationTest, HandOnPartnerShoulderAt05mAndNothingAt3m) {
       ws.stats.output_s * 1e3);
 
   PoseCharacter(*man, PartnerPose(s, 3.0), &pb);
-  FindInteractionPoints(*man, pa, *man, pb, &ws, &points);
+  FindInteractionPoints(*man, &pa, *man, &pb, &ws, &points);
   EXPECT_TRUE(points.empty()) << points.size();
   EXPECT_EQ(ws.stats.part_pairs[0] + ws.stats.part_pairs[1], 0);
+}
+
+// Lazy posing (posed_character.h): after PoseJoints, FindInteractionPoints poses only the
+// parts it reads, and finds exactly the points of a fully posed pair; the rows it posed equal
+// the full posing's, and PoseRemainder completes the rest.
+TEST(CastIntegrationTest, LazyPosingFindsTheSamePointsAsPosingEverything) {
+  const CharacterModel* man = SharedAverageMan();
+  if (!man) GTEST_SKIP() << "built-in template not available";
+  const Skeleton& s = man->body.skeleton;
+  const CollisionModelPtr collision = BuildCollisionModel(*man);
+  PosedCharacter full_a(collision), full_b(collision), lazy_a(collision), lazy_b(collision);
+  CollisionWorkspace full_ws, lazy_ws;
+  std::vector<InteractionPoint> full_points, lazy_points;
+
+  const Pose pose_b = PartnerPose(s, 0.5);
+  PoseCharacter(*man, pose_b, &full_b);
+  const Pose pose_a = HandOnShoulder(s, full_b.joints);
+  PoseCharacter(*man, pose_a, &full_a);
+  FindInteractionPoints(*man, &full_a, *man, &full_b, &full_ws, &full_points);
+  PoseJoints(*man, pose_a, &lazy_a);
+  PoseJoints(*man, pose_b, &lazy_b);
+  EXPECT_EQ(lazy_a.posed_parts, 0);
+  EXPECT_FALSE(lazy_a.skin_posed);
+  FindInteractionPoints(*man, &lazy_a, *man, &lazy_b, &lazy_ws, &lazy_points);
+
+  ASSERT_GT(full_points.size(), 0u);
+  ASSERT_EQ(lazy_points.size(), full_points.size());
+  for (std::size_t i = 0; i < full_points.size(); ++i) {
+    EXPECT_EQ(lazy_points[i].skin_character, full_points[i].skin_character);
+    EXPECT_EQ(lazy_points[i].skin_vertex, full_points[i].skin_vertex);
+    EXPECT_EQ(lazy_points[i].aura_tet, full_points[i].aura_tet);
+    EXPECT_EQ(lazy_points[i].barycentric, full_points[i].barycentric);
+  }
+  // A hand on a shoulder needs a few of B's parts, not all 16.
+  std::printf("[collision] lazy posing: %d of A's and %d of B's 16 parts posed\n",
+              lazy_ws.stats.posed_parts[0], lazy_ws.stats.posed_parts[1]);
+  EXPECT_LT(lazy_ws.stats.posed_parts[1], kNumBodyParts);
+  for (const PosedCharacter* lazy : {&lazy_a, &lazy_b}) {
+    const PosedCharacter& full = lazy == &lazy_a ? full_a : full_b;
+    for (int p = 0; p < kNumBodyParts; ++p) {
+      if (!(lazy->posed_parts & (1u << p))) continue;
+      for (int v : collision->parts[p].aura_vertices) {
+        ASSERT_EQ(lazy->aura_world.row(v), full.aura_world.row(v)) << "part " << p;
+      }
+      EXPECT_TRUE(lazy->part_trees[p].nodes()[0].box.isApprox(full.part_trees[p].nodes()[0].box));
+    }
+  }
+  PoseRemainder(*man, &lazy_b);
+  EXPECT_EQ(lazy_b.posed_parts, kAllParts);
+  EXPECT_TRUE(lazy_b.skin_posed);
+  EXPECT_EQ(lazy_b.aura_world, full_b.aura_world);
 }
 
 }  // namespace

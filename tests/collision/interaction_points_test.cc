@@ -31,7 +31,7 @@ struct TwoBoxes {
   void Run(const Pose& pose_a, const Pose& pose_b) {
     PoseCharacter(model, pose_a, &pa);
     PoseCharacter(model, pose_b, &pb);
-    FindInteractionPoints(model, pa, model, pb, &ws, &points);
+    FindInteractionPoints(model, &pa, model, &pb, &ws, &points);
   }
   Pose At(const V3& root, const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity()) const {
     Pose p = Pose::Rest(model.body.skeleton);
@@ -96,7 +96,7 @@ TEST(InteractionPointsTest, BothDirectionsAndPerPartNormalisation) {
   EXPECT_EQ(s.points[3].skin_vertex, 5);
 
   // Swapping the arguments swaps the direction, not the points.
-  FindInteractionPoints(s.model, s.pb, s.model, s.pa, &s.ws, &s.points);
+  FindInteractionPoints(s.model, &s.pb, s.model, &s.pa, &s.ws, &s.points);
   ASSERT_EQ(s.points.size(), 4u);
   EXPECT_EQ(s.points[0].skin_character, 0);
 }
@@ -171,8 +171,8 @@ TEST(InteractionPointsTest, WalkingFromThePreviousTetsFindsTheSamePoints) {
     b.root_position = V3(0.003 * f + 0.0071, 0.05 - 0.001 * f, 12 * 0.02 + 0.0043);
     PoseCharacter(slab, a, &pa);
     PoseCharacter(slab, b, &pb);
-    FindInteractionPoints(slab, pa, slab, pb, &coherent, &walked_points);
-    FindInteractionPoints(slab, pa, slab, pb, &scratch, &scratch_points);
+    FindInteractionPoints(slab, &pa, slab, &pb, &coherent, &walked_points);
+    FindInteractionPoints(slab, &pa, slab, &pb, &scratch, &scratch_points);
     ASSERT_EQ(walked_points.size(), scratch_points.size()) << "frame " << f;
     ASSERT_GT(walked_points.size(), 100u);
     for (std::size_t i = 0; i < walked_points.size(); ++i) {
@@ -193,7 +193,7 @@ TEST(InteractionPointsTest, WalkingFromThePreviousTetsFindsTheSamePoints) {
   }
   EXPECT_GT(walked, 19 * 100);  // most points were found by walking
   coherent.Reset();
-  FindInteractionPoints(slab, pa, slab, pb, &coherent, &walked_points);
+  FindInteractionPoints(slab, &pa, slab, &pb, &coherent, &walked_points);
   EXPECT_EQ(coherent.stats.walked_points, 0);
   EXPECT_EQ(walked_points.size(), scratch_points.size());
 }

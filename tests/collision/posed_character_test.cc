@@ -68,8 +68,11 @@ TEST(PosedCharacterTest, RefitVersusRebuild) {
   Pose pose = Pose::Rest(m.body.skeleton);
   pose.local_rotations[kPelvis] = Eigen::AngleAxisd(0.3, V3::UnitY());
   PoseCharacter(m, pose, &posed);
-  const std::vector<Eigen::AlignedBox3d>& boxes = posed.part_tet_boxes[kPartPelvis];
   AabbTree refitted = posed.part_trees[kPartPelvis];
+  std::vector<Eigen::AlignedBox3d> boxes;  // the posed tets' boxes
+  for (std::size_t k = 0; k < posed.collision().parts[kPartPelvis].tets.size(); ++k) {
+    boxes.push_back(refitted.item_box(static_cast<int>(k)));
+  }
 
   using Clock = std::chrono::steady_clock;
   constexpr int kRuns = 20;

@@ -53,6 +53,13 @@ int main(int argc, char** argv) {
   app.add_option("--temporal-blend", request.session.temporal_blend,
                  "paper's interpolation with the previous frame: 1 = off, 0.5 = halfway")
       ->check(CLI::Range(0.01, 1.0));
+  app.add_option("--penetration-reweight", request.session.penetration_reweight,
+                 "after the solve, raise the weight of contacts that ended inside the partner by "
+                 "this and solve again (1 = off)")
+      ->check(CLI::Range(1.0, 1e6));
+  app.add_option("--penetration-rounds", request.session.penetration_rounds,
+                 "re-solves per frame at most for --penetration-reweight")
+      ->check(CLI::Range(0, 10));
   app.add_option("--smoothness", request.session.weights.smoothness,
                  "weight of the optional temporal smoothness energy (0 = off)")
       ->check(CLI::NonNegativeNumber);
