@@ -85,7 +85,9 @@ TEST(SelfIntersectionTest, VertexNeighboursCrossingAwayFromTheSharedVertexAreFou
   EXPECT_EQ(FindSelfIntersections(m).size(), 1u);
 }
 
-TEST(SelfIntersectionTest, ThirtyThousandTrianglesInWellUnderASecond) {
+// The time is printed, not asserted: aura-bench measures speed (tests run under sanitizers and
+// on loaded machines).
+TEST(SelfIntersectionTest, ThirtyThousandTrianglesOfAClosedSphereHaveNoIntersection) {
   const TriMesh m = UvSphere(Eigen::Vector3d::Zero(), 0.5, 150, 101);  // 30,000 faces
   ASSERT_EQ(m.F.rows(), 30000);
   const auto start = std::chrono::steady_clock::now();
@@ -94,7 +96,6 @@ TEST(SelfIntersectionTest, ThirtyThousandTrianglesInWellUnderASecond) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_TRUE(pairs.empty());
   std::printf("FindSelfIntersections: 30000 faces in %.3f s\n", seconds);
-  EXPECT_LT(seconds, 1.0);
 }
 
 }  // namespace
