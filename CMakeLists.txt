@@ -14,9 +14,12 @@ option(AURA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(AURA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AURA_BUILD_BENCH "Build the benchmarks" ON)
 
+# Per-test time limits scale with the build: the sanitizers run the engine several times slower.
+set(AURA_TEST_TIMEOUT_SCALE 1)
 if(AURA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  set(AURA_TEST_TIMEOUT_SCALE 6)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -59,7 +59,8 @@ function(aura_test name)
   # per-process fixture (the body model, a template aura), which must be built once, not once
   # per case.
   add_test(NAME ${name} COMMAND ${name} --gtest_color=no)
-  set_tests_properties(${name} PROPERTIES TIMEOUT 900)
+  math(EXPR timeout "900 * ${AURA_TEST_TIMEOUT_SCALE}")
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout})
   if(ARG_NEEDS_CAST)
     set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED test_cast)
   endif()

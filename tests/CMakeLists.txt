@@ -3,7 +3,8 @@
 set(AURA_TEST_CAST_DIR ${CMAKE_BINARY_DIR}/test-cast)
 add_test(NAME build_test_cast
          COMMAND aura-build cast --out ${AURA_TEST_CAST_DIR} --summary ${AURA_TEST_CAST_DIR}/summary.json)
-set_tests_properties(build_test_cast PROPERTIES FIXTURES_SETUP test_cast TIMEOUT 900)
+math(EXPR cast_timeout "900 * ${AURA_TEST_TIMEOUT_SCALE}")
+set_tests_properties(build_test_cast PROPERTIES FIXTURES_SETUP test_cast TIMEOUT ${cast_timeout})
 
 add_subdirectory(skeleton)
 add_subdirectory(skinning)

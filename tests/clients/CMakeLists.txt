@@ -24,7 +24,8 @@ if(TARGET aura_python_stubs)
                    --server $<TARGET_FILE:aura-server> --client $<TARGET_FILE:aura-client>
                    --scene-tool $<TARGET_FILE:aura-scene> --cast ${AURA_TEST_CAST_DIR}
                    --work ${AURA_CLIENTS_TEST_WORK_DIR})
+  math(EXPR python_timeout "600 * ${AURA_TEST_TIMEOUT_SCALE}")
   set_tests_properties(python_client_matches_cpp_client PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${AURA_SOURCE_ROOT}/clients/python;AURA_PY_STUBS=${AURA_PY_STUBS_DIR}"
-    FIXTURES_REQUIRED test_cast TIMEOUT 600)
+    ENVIRONMENT "PYTHONPATH=${AURA_SOURCE_ROOT}/clients/python;AURA_PY_STUBS=${AURA_PY_STUBS_DIR};AURA_TEST_TIMEOUT_SCALE=${AURA_TEST_TIMEOUT_SCALE}"
+    FIXTURES_REQUIRED test_cast TIMEOUT ${python_timeout})
 endif()

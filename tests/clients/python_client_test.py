@@ -16,6 +16,8 @@ import time
 import unittest
 
 ARGS = None
+# Sanitizer builds run the programs several times slower (tests/clients/CMakeLists.txt).
+TIMEOUT_SCALE = float(os.environ.get("AURA_TEST_TIMEOUT_SCALE", "1"))
 
 
 def hug_scene():
@@ -26,7 +28,7 @@ def hug_scene():
     if not all(os.path.exists(c) for c in clips):
         scratch = os.path.join(cache, ".hug-30fps.py%d" % os.getpid())
         subprocess.run([ARGS.scene_tool, "--kind", "hug", "--out", scratch, "--seconds", "1", "--fps", "30",
-                        "--assets", ARGS.cast], check=True, timeout=300)
+                        "--assets", ARGS.cast], check=True, timeout=300 * TIMEOUT_SCALE)
         try:
             os.rename(scratch, final)
         except OSError:  # another test got there first
@@ -79,7 +81,7 @@ class PythonClientTest(unittest.TestCase):
                 [ARGS.client, "--target", server.target, "--source", *clips, "--targets", "tall",
                  "short", "--source-characters", "average_man", "average_woman", "--policy",
                  "queue", "--as-fast-as-possible", "--out", os.path.join(work, "cpp")],
-                capture_output=True, text=True, timeout=300)
+                capture_output=True, text=True, timeout=300 * TIMEOUT_SCALE)
             self.assertEqual(cpp.returncode, 0, cpp.stderr)
 
             clip_a, clip_b = read_canonical_bvh(clips[0]), read_canonical_bvh(clips[1])
@@ -89,7 +91,7 @@ class PythonClientTest(unittest.TestCase):
                 session = client.session("average_man", "average_woman", "tall", "short",
                                          lossless=True, fps=clip_a.fps)
                 answers = list(client.retarget(session, client.frames_from_clips(clip_a, clip_b),
-                                               timeout_s=300))
+                                               timeout_s=300 * TIMEOUT_SCALE))
             self.assertEqual(len(answers), min(len(clip_a), len(clip_b)))
 
             for key, target in (("target_a", "tall"), ("target_b", "short")):
