@@ -50,6 +50,26 @@ TEST(Penetration, CubePokingIntoCubeHasExactDepth) {
   EXPECT_EQ(r.a_in_b_m, 0.0);  // no corner of the big cube is inside the small one
 }
 
+// Linear blend skinning can fold a posed skin through itself (a bent, twisted waist), where the
+// pseudo-normal sign fails: here the unit cube's y = 1 face is pushed through to y = -0.5, so a
+// point 10 cm above the y = 0 face is outside everything (winding number 0) while its closest
+// feature's normal calls it 10 cm inside. Deep verdicts are confirmed with the winding number;
+// shallow ones (1 mm) keep the pseudo-normal's answer.
+TEST(Penetration, FoldedSkinDoesNotSwallowPointsOutsideIt) {
+  const TriMesh rest = Cube(1.0, Eigen::Vector3d::Zero());
+  PosedSkin folded(rest);
+  Vertices V = rest.V;
+  for (int i : {2, 3, 6, 7}) V(i, 1) = -0.5;
+  folded.Update(V);
+  folded.RefitTree();
+  Vertices points(2, 3);
+  points << 0.5, 0.1, 0.5, 0.5, 0.001, 0.5;
+  std::vector<double> d;
+  SignedDistancesNear(points, folded, 1.0, &d);
+  EXPECT_NEAR(d[0], 0.1, 1e-12);
+  EXPECT_NEAR(d[1], -0.001, 1e-12);
+}
+
 TEST(Penetration, FaceToFaceTouchingIsNotPenetration) {
   PosedSkin a(Cube(1.0, Eigen::Vector3d::Zero()));
   PosedSkin b(Cube(1.0, Eigen::Vector3d(1.0, 0.0, 0.0)));
