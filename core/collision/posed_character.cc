@@ -7,6 +7,8 @@
 #include <cassert>
 #include <chrono>
 
+#include "core/skinning/linear_blend.h"
+
 namespace aura {
 namespace {
 
@@ -19,17 +21,9 @@ double Seconds(Clock::time_point from, Clock::time_point to) {
 // small while still splitting a 20k-vertex aura across the cores.
 constexpr int kSkinGrain = 1024;
 
-// Paper eq. (1) for one aura row (the loop of SkinVertices, linear_blend.h, which takes whole
-// matrices).
+// Paper eq. (1) for one aura row.
 inline Eigen::Vector3d SkinRow(const AuraMesh& aura, const SkinningTransforms& xf, int v) {
-  const Eigen::Vector3d x = aura.V.row(v).transpose();
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (int k = 0; k < SkinWeights::kMaxInfluences; ++k) {
-    const double w = aura.weights.weights(v, k);
-    if (w == 0) break;  // sorted decreasing: the rest are zero too
-    sum.noalias() += w * (xf[aura.weights.joints(v, k)] * x);
-  }
-  return sum;
+  return SkinVertex(aura.weights, xf, aura.V, v);
 }
 
 // Tet boxes and tree refit of the parts in `mask`, one task per part: the refits are

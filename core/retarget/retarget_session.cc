@@ -5,6 +5,7 @@
 #include "absl/strings/str_cat.h"
 #include "core/geometry/tetrahedron.h"
 #include "core/ik/pose_blend.h"
+#include "core/skinning/linear_blend.h"
 
 namespace aura {
 namespace {
@@ -247,14 +248,7 @@ int RetargetSession::ReweightPenetratingConstraints() {
   // Paper eq. (1) for one aura row of target i (skin rows are the skin).
   const auto skinned = [&](int i, int v) {
     const AuraMesh& aura = targets_[i].model->aura;
-    const Eigen::Vector3d x = aura.V.row(v).transpose();
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (int k = 0; k < SkinWeights::kMaxInfluences; ++k) {
-      const double w = aura.weights.weights(v, k);
-      if (w == 0) break;
-      sum.noalias() += w * (target_skinning_[i][aura.weights.joints(v, k)] * x);
-    }
-    return sum;
+    return SkinVertex(aura.weights, target_skinning_[i], aura.V, v);
   };
   // A contact arriving from far (S near 1, eq. 10) weighs almost nothing, so a penetrating
   // constraint is raised to at least the mean weight before the factor.
