@@ -16,18 +16,22 @@ Window At(double seconds, double start, double full, double hold_end, double end
   return {start * seconds, full * seconds, hold_end * seconds, end * seconds};
 }
 
-// A palm on the partner's back: upper (spine3, toward the partner's left side of the actor's
-// right arm) for the right hand, lower (spine1) for the left.
+// A palm on the partner's back, beside the spine on the side the arm comes around (the
+// actor's right arm passes the partner's left flank; fingers toward the partner's right; the
+// left hand mirrors that). The taller A hugs over: its arms pass above B's shoulders to B's
+// upper back, elbows raised. B hugs under: its arms pass below A's armpits to A's lower back.
+// Each flank then has one arm high and one low; a criss-cross (one arm over and one under
+// per actor) links the arms on both flanks, and no pose keeps them apart.
 HandGoal HugGoal(int actor, bool left) {
+  const bool over = actor == 0;
   HandGoal g;
   g.actor = actor;
   g.left = left;
-  g.site_joint = left ? kSpine1 : kSpine3;
-  // The actor's right arm passes the partner's left flank, so its palm lands left of the
-  // partner's spine, fingers toward the partner's right; the left hand mirrors that.
-  g.site_hint_rest = left ? V3(-0.06, 0.0, -0.3) : V3(0.06, 0.03, -0.3);
-  g.tangent_rest = left ? V3(1, 0, 0) : V3(-1, 0, 0);
-  g.pole_actor = left ? V3(1, -1, -0.2) : V3(1, 0.3, -0.2);
+  g.site_joint = over ? kSpine3 : kSpine1;
+  const double side = left ? -1 : 1;  // partner rest X of the site
+  g.site_hint_rest = over ? V3(side * 0.06, 0.12, -0.3) : V3(side * 0.06, 0.05, -0.3);
+  g.tangent_rest = V3(-side, 0, 0);
+  g.pole_actor = over ? V3(1, 0.5, -0.2) : V3(1, -1, -0.2);
   return g;
 }
 
