@@ -37,6 +37,12 @@ ik::IkOptions SceneIkOptions(const AuthorOptions& o, const SceneScript& script) 
   ik.lm.function_tolerance = 1e-8;
   for (auto& per_actor : ik.optimize_joint) {
     for (int j = kLeftIndex1; j < kNumJoints; ++j) per_actor[j] = false;
+    // Bone directions do not see a turn of a spine joint about its own bone, so contacts on
+    // the partner's back would twist spine1 half round (spine2 turning back) to carry the
+    // back's skin to the hands, folding the skin.
+    if (script.scripted_spine) {
+      for (int j : {kSpine1, kSpine2, kSpine3}) per_actor[j] = false;
+    }
   }
   for (const HandGoal& g : script.goals) {
     const int first = g.left ? kLeftIndex1 : kRightIndex1;
@@ -47,12 +53,15 @@ ik::IkOptions SceneIkOptions(const AuthorOptions& o, const SceneScript& script) 
 
 // Targets of one actor from its blended key pose.
 void FillTargets(const Skeleton& skeleton, const ik::DirectionSet& set, const Pose& key,
-                 ik::CharacterTargets* out) {
+                 bool plant_feet, ik::CharacterTargets* out) {
   JointTransforms joints;
   ForwardKinematics(skeleton, key, &joints);
   out->root_position = key.root_position;
   ik::ComputeDirections(set, joints, &out->directions);
-  ;
+  // Feet stay where the key pose (the stance's legs) puts them: on the ground (eq. 13).
+  out->num_positions = 0;
+  if (!plant_feet) return;
+  for (int j : kFeet) out->positions[out->num_positions++] = {j, joints.world_position[j], 1.0};
 }
 
 // Anti-penetration constraints for the checker's current poses: every vertex deeper than
@@ -139,7 +148,7 @@ absl::StatusOr<AuthoredScene> AuthorScene(SceneKind kind,
         }
       }
       key[i].root_position = stance.root_position;
-      FillTargets(*skel[i], ik.direction_set(i), key[i], &targets[i]);
+      FillTargets(*skel[i], ik.direction_set(i), key[i], script.plant_feet, &targets[i]);
     }
     constraints.clear();
     // The key pose already nearly touches at e = 1; the constraints close the last gap and
@@ -155,8 +164,8 @@ absl::StatusOr<AuthoredScene> AuthorScene(SceneKind kind,
     const size_t num_scripted = constraints.size();
 
     if (f == 0) poses = key;
-    for (int i = 0; i < 2; ++i) {  // scripted fingers are set, not solved
-      for (int j = kLeftIndex1; j < kNumJoints; ++j) {
+    for (int i = 0; i < 2; ++i) {  // scripted joints (spine, fingers) are set, not solved
+      for (int j = 0; j < kNumJoints; ++j) {
         if (!ik.options().optimize_joint[i][j])
           poses[i].local_rotations[j] = key[i].local_rotations[j];
       }

@@ -65,8 +65,12 @@ SceneScript MakeScript(SceneKind kind, double seconds) {
     case SceneKind::kHug: {
       s.far_m = 0.0;  // near + 0.25, set by the author once near is known
       s.near_m = 0.0;
-      s.torso_gap_m = 0.025;
-      s.lateral_m = 0.08;
+      // Heads pass beside each other; a wider offset wraps B's forearms tightly round A's
+      // far flank.
+      s.torso_gap_m = 0.04;
+      s.lateral_m = 0.04;
+      s.scripted_spine = true;
+      s.plant_feet = true;
       s.lean_rad = 16 * std::numbers::pi / 180;
       s.open_arms_m = 0.22;
       s.windows = {At(seconds, 0.03, 0.35, 0.82, 0.98)};

@@ -62,6 +62,13 @@ struct SceneScript {
   double lateral_m = 0;  // each actor's shift toward its own left, metres
   double lean_rad = 0;   // forward lean of the spine in the contact pose
   bool fist = false;     // A's right hand closes into a fist with the envelope
+  // The spine joints take the key pose's rotations instead of being solved: for contacts on
+  // the partner's back, which the IK would otherwise reach by twisting the partner's spine.
+  bool scripted_spine = false;
+  // Ground targets (eq. 13) hold the feet where the stance puts them. Needed where the
+  // partner is pulled in at the hips (the hug lifts a leg without them); off elsewhere, as on
+  // the short handshake they raise the penetration (0.35 -> 0.86 cm).
+  bool plant_feet = false;
   // > 0: the arms first open (each wrist this far outward of its contact pose, toward the
   // actor's side) and then close onto the partner, so they pass around the partner's flanks.
   double open_arms_m = 0;

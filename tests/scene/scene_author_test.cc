@@ -75,9 +75,9 @@ TEST_P(SceneAuthorTest, SkinContactForMostOfTheContactPhase) {
   EXPECT_GT(scene.contact.front().contact_distance_m, 0.05);
 }
 
-// Penetration of either body into the other. KNOWN GAP: the hug still reaches ~2 cm (palms
-// pressing into the back as the arms close; the IK twists the partner's spine joints about
-// their bones to bring the back to the hands), so it has its own disabled test below.
+// Penetration of either body into the other. KNOWN GAP: the hug still reaches ~1.0 cm, p95
+// ~0.8 cm (B's forearms pressing into A's flanks as they close round A's waist), so it has its
+// own disabled test below.
 void ExpectSmallPenetration(SceneKind kind) {
   const SceneSummary s = Summarize(Scene(kind));
   EXPECT_LE(s.max_penetration_m, 0.01);
