@@ -258,10 +258,16 @@ std::string ArapFitter::Fit(const Vertices& skin, const ArapOptions& options, Ve
     if (pinned_only > 0)
       msg << "FitAura: " << pinned_only << " of the bad tets have all four vertices on the skin "
           << "(no free vertex to move); ";
+    // Where they are, so the user can see which region of the two skins differs too much.
+    Eigen::AlignedBox3d where;
+    for (int t : bad)
+      for (int i = 0; i < 4; ++i) where.extend(x.row(T_(t, i)).transpose());
     msg << "FitAura: " << bad.size() << " tets at or below the volume bound "
         << options.min_tet_volume_m3 << " m^3 (min " << rep.min_signed_volume_m3 << ") after "
-        << rep.repair_rounds << " repair rounds; the character's skin is probably too far from "
-        << "the template's (or self-intersecting)";
+        << rep.repair_rounds << " repair rounds, within x [" << where.min().x() << ", "
+        << where.max().x() << "], y [" << where.min().y() << ", " << where.max().y() << "], z ["
+        << where.min().z() << ", " << where.max().z() << "] m; the character's skin is probably "
+        << "too far from the template's (or self-intersecting)";
     return msg.str();
   }
   return "";
