@@ -15,7 +15,7 @@
 // joints below the lca, whose levers are partial sums) goes through NormalEquations::Add, with
 // the rigid blocks flagged so that Add leaves their mutual products to this class.
 //
-// Why: a close embrace gives ~600 constraints a frame, each with ~20 blocks (~200 block pairs
+// Why: a close embrace gives hundreds of constraints a frame, each with ~20 blocks (~200 block pairs
 // per residual, most of them rigid-rigid); this cuts the Es linearisation several-fold.
 // tests/ik/ik_jacobian_test.cc checks the assembled H against the dense J^T J.
 //

@@ -39,8 +39,10 @@ struct SessionOptions {
   // Largest number of them that become Es constraints in the solve: a close hug holds a few
   // thousand points, far more than the pose has degrees of freedom, and the solve's cost grows
   // linearly with them. Past this bound an evenly spaced subset is used with its weights
-  // scaled up so that Es keeps its magnitude. 0: all.
-  int max_ik_constraints = 600;
+  // scaled up so that Es keeps its magnitude. 0: all. On the 4 s hug onto tall + heavy, 400
+  // (every third point) rather than 600 (every second) costs about 10% less CPU per frame for
+  // the same contact (0.995 vs 0.996) and penetration (2.92 vs 2.87 cm).
+  int max_ik_constraints = 400;
   // Contacts the solve pushed through the partner: after the solve, each Es constraint whose
   // target skin vertex lies more than 3 mm below the partner target's skin (by the aura's rest
   // signed distance, linear over the constraint's tet at the solved poses) gets the weight
