@@ -72,6 +72,6 @@ inline constexpr int kMaxWalkSteps = 16;
 // runs out of steps. Allocation-free.
 TetHit WalkToPoint(const AuraMesh& aura, const PosedCharacter& aura_owner, int start_tet,
                    const Eigen::Vector3d& point_world, int max_steps = kMaxWalkSteps,
-                   uint16_t part_mask = 0xFFFF);
+                   uint16_t part_mask = kAllParts);
 
 }  // namespace aura
