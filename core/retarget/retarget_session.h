@@ -2,11 +2,12 @@
 // characters whose poses are solved per frame (paper sections 5 and 6). The batch program and
 // the streaming service both run frames through this.
 //
-// Per frame: pose the sources (FK + LBS of skin and aura) -> interaction points of each
-// source skin in the partner's aura (broad phase on cylinders, narrow phase on refitted tet
-// trees) -> the same (tet, barycentric) points in the targets' auras become Es constraints
-// (eqs. 6, 7, 9, 10) -> one Levenberg-Marquardt solve over both targets (eq. 8), warm-started
-// from the previous frame -> the paper's temporal interpolation.
+// Per frame: the sources' joints (FK) -> interaction points of each source skin in the
+// partner's aura (broad phase on cylinders; LBS of only the aura parts and skin vertices it
+// pairs; narrow phase on their refitted tet trees) -> the same (tet, barycentric) points in the
+// targets' auras become Es constraints (eqs. 6, 7, 9, 10) -> one Levenberg-Marquardt solve
+// over both targets (eq. 8), warm-started from the previous frame (and optionally a second,
+// SessionOptions::penetration_reweight) -> the paper's temporal interpolation.
 //
 // Model/workspace split: the four characters are shared, immutable models; the session owns
 // every buffer, sized at Create, so Process allocates nothing in the steady state.
