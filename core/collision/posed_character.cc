@@ -106,6 +106,7 @@ void PoseParts(const CharacterModel& model, uint16_t part_mask,
 
 void PoseRemainder(const CharacterModel& model, PosedCharacter* posed) {
   const AuraMesh& aura = model.aura;
+  const Clock::time_point t0 = Clock::now();
   const SkinningTransforms& xf = posed->world_from_rest;
   const std::vector<uint32_t>& row_frame = posed->row_frame_;
   const uint32_t frame = posed->frame_;
@@ -116,32 +117,20 @@ void PoseRemainder(const CharacterModel& model, PosedCharacter* posed) {
                         if (row_frame[v] != frame) out.row(v) = SkinRow(aura, xf, v).transpose();
                       }
                     });
+  const Clock::time_point t1 = Clock::now();
   RefitParts(aura, static_cast<uint16_t>(~posed->posed_parts), posed);
   posed->posed_parts = kAllParts;
   posed->skin_posed = true;
+  posed->times.skinning_s += Seconds(t0, t1);
+  posed->times.refit_s += Seconds(t1, Clock::now());
 }
 
 void PoseCharacter(const CharacterModel& model, const Pose& pose, PosedCharacter* posed) {
-  const AuraMesh& aura = model.aura;
-  assert(aura.NumVertices() == posed->collision().num_aura_vertices &&
-         aura.NumTets() == posed->collision().num_tets &&
+  assert(model.aura.NumVertices() == posed->collision().num_aura_vertices &&
+         model.aura.NumTets() == posed->collision().num_tets &&
          "PoseCharacter: workspace built for another character");
-  PoseJoints(model, pose, posed);
-  const Clock::time_point t1 = Clock::now();
-  const SkinningTransforms& xf = posed->world_from_rest;
-  Vertices& out = posed->aura_world;
-  tbb::parallel_for(tbb::blocked_range<int>(0, aura.NumVertices(), kSkinGrain),
-                    [&](const tbb::blocked_range<int>& range) {
-                      for (int v = range.begin(); v < range.end(); ++v) {
-                        out.row(v) = SkinRow(aura, xf, v).transpose();
-                      }
-                    });
-  const Clock::time_point t2 = Clock::now();
-  RefitParts(aura, kAllParts, posed);
-  posed->posed_parts = kAllParts;
-  posed->skin_posed = true;
-  posed->times.skinning_s = Seconds(t1, t2);
-  posed->times.refit_s = Seconds(t2, Clock::now());
+  PoseJoints(model, pose, posed);  // no row is posed for this pose yet: PoseRemainder does all
+  PoseRemainder(model, posed);
 }
 
 }  // namespace aura

@@ -199,6 +199,12 @@ double TriangleTree::SignedDistance(const Eigen::Vector3d& p, double upper_bound
   return d;
 }
 
+double TriangleTree::SignedDistanceOfPosedSkin(const Eigen::Vector3d& p, double upper_bound,
+                                               ClosestPointResult* closest) const {
+  const double d = SignedDistance(p, upper_bound, closest);
+  return d < -kConfirmInsideDepthM && WindingNumber(p) < 0.5 ? -d : d;
+}
+
 bool TriangleTree::SignedDistanceWithin(const Eigen::Vector3d& p, double bound,
                                         double* signed_distance,
                                         ClosestPointResult* closest) const {

@@ -53,6 +53,16 @@ class TriangleTree {
   double SignedDistance(const Eigen::Vector3d& p, double upper_bound,
                         ClosestPointResult* closest) const;
 
+  // SignedDistance for a posed skin, which linear blend skinning can fold through itself (a
+  // bent, twisted waist): there the closest feature's pseudo-normal points the wrong way and
+  // calls points centimetres outside "inside". An inside verdict deeper than
+  // kConfirmInsideDepthM is therefore confirmed with WindingNumber (O(#F), so only for those)
+  // and flipped where that says outside; shallower ones keep the pseudo-normal's answer, so
+  // touching stays touching and the test errs toward penetration.
+  static constexpr double kConfirmInsideDepthM = 0.002;
+  double SignedDistanceOfPosedSkin(const Eigen::Vector3d& p, double upper_bound,
+                                   ClosestPointResult* closest) const;
+
   // Bounded query: true, with *signed_distance as SignedDistance would return it, if the
   // distance from p to the surface is <= bound (metres); false ("farther than bound",
   // *signed_distance untouched, closest->face == -1) otherwise. Cheap when false: the bound

@@ -26,22 +26,21 @@ void TetPoint(const IkCharacter& ch, int tet, const Eigen::Vector4d& bary, Blend
 
 ConstraintPoints::ConstraintPoints() {
   // A skin point has at most 4 influences, a tet point at most 16.
-  constexpr int kEntries = kReservedConstraints * (SkinWeights::kMaxInfluences + BlendedPoint::kMaxJoints);
+  constexpr int kEntries =
+      kReservedConstraints * (SkinWeights::kMaxInfluences + BlendedPoint::kMaxJoints);
   joint_.reserve(kEntries);
   weight_.reserve(kEntries);
   weighted_rest_.reserve(kEntries);
-  begin_.reserve(2 * kReservedConstraints);
-  end_.reserve(2 * kReservedConstraints);
+  offsets_.reserve(2 * kReservedConstraints + 1);
 }
 
 void ConstraintPoints::Append(const BlendedPoint& p) {
-  begin_.push_back(static_cast<int>(joint_.size()));
   for (int i = 0; i < p.size; ++i) {
     joint_.push_back(p.joint[i]);
     weight_.push_back(p.weight[i]);
     weighted_rest_.push_back(p.weighted_rest[i]);
   }
-  end_.push_back(static_cast<int>(joint_.size()));
+  offsets_.push_back(static_cast<int>(joint_.size()));
 }
 
 void ConstraintPoints::Build(const std::array<const IkCharacter*, 2>& characters,
@@ -49,8 +48,7 @@ void ConstraintPoints::Build(const std::array<const IkCharacter*, 2>& characters
   joint_.clear();
   weight_.clear();
   weighted_rest_.clear();
-  begin_.clear();
-  end_.clear();
+  offsets_.assign(1, 0);
   for (const InteractionConstraint& c : constraints) {
     SkinPoint(*characters[c.character], c.skin_vertex, &scratch_);
     Append(scratch_);

@@ -30,7 +30,7 @@ class ConstraintPoints {
 
   void Build(const std::array<const IkCharacter*, 2>& characters,
              std::span<const InteractionConstraint> constraints);
-  int size() const { return static_cast<int>(begin_.size() / 2); }
+  int size() const { return static_cast<int>(offsets_.size() / 2); }
   // Constraint i's skin point (on its character) and tet point (on the partner).
   PointInfluences skin(int i) const { return View(2 * i); }
   PointInfluences tet(int i) const { return View(2 * i + 1); }
@@ -38,13 +38,16 @@ class ConstraintPoints {
  private:
   void Append(const BlendedPoint& p);
   PointInfluences View(int k) const {
-    return {end_[k] - begin_[k], joint_.data() + begin_[k], weight_.data() + begin_[k],
-            weighted_rest_.data() + begin_[k]};
+    const int begin = offsets_[k], end = offsets_[k + 1];
+    return {end - begin, joint_.data() + begin, weight_.data() + begin,
+            weighted_rest_.data() + begin};
   }
   std::vector<int> joint_;
   std::vector<double> weight_;
   std::vector<Eigen::Vector3d> weighted_rest_;
-  std::vector<int> begin_, end_;  // per point (2 per constraint): range in the arrays above
+  // Point k (2 per constraint) is [offsets_[k], offsets_[k + 1]) of the arrays above;
+  // offsets_[0] = 0.
+  std::vector<int> offsets_;
   BlendedPoint scratch_;
 };
 

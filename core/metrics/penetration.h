@@ -4,7 +4,7 @@
 // exact for closed manifolds; see TriangleTree::SignedDistance). A posed skin is not always
 // one: linear blend skinning folds it through itself at a bent, twisted waist, where the
 // pseudo-normal sign is wrong, so verdicts deeper than 2 mm are confirmed with the generalized
-// winding number (posed_skin.cc).
+// winding number (TriangleTree::SignedDistanceOfPosedSkin).
 //
 // Only vertices are tested, so a partner's thin part passing between vertices (a finger
 // through a coarse arm) is missed; at skin resolutions of about 1 cm this bounds the error by

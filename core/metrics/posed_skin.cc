@@ -30,9 +30,6 @@ bool IsClosedOutward(const TriMesh& mesh) {
 // vertices whose in-box vertices cluster in one region.
 constexpr std::size_t kGrain = 256;
 
-// Inside verdicts deeper than this are confirmed with the winding number (see below).
-constexpr double kConfirmInsideDepthM = 0.002;
-
 }  // namespace
 
 PosedSkin::PosedSkin(const TriMesh& rest_skin)
@@ -99,12 +96,7 @@ void SignedDistancesNear(const Vertices& points, const PosedSkin& partner, doubl
           // the surface); the relative slack absorbs rounding so the bound is never below it.
           const double bound = have_previous ? (p - previous_closest).norm() * (1.0 + 1e-9) + 1e-12
                                              : TriangleTree::kNoBound;
-          double d = tree.SignedDistance(p, bound, &closest);
-          // The pseudo-normal sign holds only where the posed skin does not fold through
-          // itself; LBS folds it at a bent, twisted waist or a raised shoulder, and there it
-          // calls points centimetres outside "inside". The winding number (costly, so only for
-          // the deeper verdicts) settles those; shallow ones stay inside.
-          if (d < -kConfirmInsideDepthM && tree.WindingNumber(p) < 0.5) d = -d;
+          const double d = tree.SignedDistanceOfPosedSkin(p, bound, &closest);
           previous_closest = closest.point;
           have_previous = true;
           (*out)[i] = std::abs(d) <= margin || d < 0.0 ? d : kFar;

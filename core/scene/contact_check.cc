@@ -10,7 +10,6 @@ namespace {
 
 constexpr double kFar = std::numeric_limits<double>::infinity();
 constexpr double kBoxMargin = 0.05;
-constexpr double kVerifyDepth_m = 0.002;
 
 }  // namespace
 
@@ -54,12 +53,7 @@ void ContactChecker::SetPoses(const std::array<Pose, 2>& poses) {
         // Slack: a bound equal to the true distance may prune the answer itself.
         const double bound =
             have_last ? (p - last_point).norm() * 1.001 + 1e-6 : TriangleTree::kNoBound;
-        sd_[i][v] = partner.SignedDistance(p, bound, &closest_[i][v]);
-        // The pseudo-normal sign holds only where the posed skin does not fold through
-        // itself; LBS folds it at a bent, twisted waist, and there it calls points centimetres
-        // outside "inside". The (costly) winding number settles the deeper verdicts; shallow
-        // ones stay inside, so the check errs toward penetration.
-        if (sd_[i][v] < -kVerifyDepth_m && partner.WindingNumber(p) < 0.5) sd_[i][v] = -sd_[i][v];
+        sd_[i][v] = partner.SignedDistanceOfPosedSkin(p, bound, &closest_[i][v]);
         last_point = closest_[i][v].point;
         have_last = true;
       }
