@@ -14,6 +14,9 @@
 #include "core/metrics/skin_meter.h"
 #include "core/motion/bone_direction_retarget.h"
 #include "core/motion/canonical_clip.h"
+#include "core/motion/joint_position_fit.h"
+#include "core/motion/position_clip.h"
+#include "core/motion/position_skeleton.h"
 #include "core/motion/source_actor_skeleton.h"
 #include "core/motion/source_skeleton.h"
 #include "core/retarget/retarget_session.h"
@@ -23,39 +26,137 @@ namespace {
 
 constexpr double kAssumedStature_m = 1.70;
 
-struct SourceClip {
+// Head joint height over stature (Drillis & Contini, as core/body/proportions.h).
+constexpr double kHeadJointFraction = 0.895;
+// Frames of a joint-position clip whose segment lengths make the actor's skeleton.
+constexpr int kSkeletonFrames = 60;
+
+// One actor's input: a BVH clip mapped onto the canonical joints, or a capture rig's joint
+// positions (position_clip.h), told apart by the file name (.csv: positions).
+struct SourceInput {
+  std::string path;
   BvhClip clip;
   SourceSkeleton map;
+  std::optional<PositionClip> positions;
+
+  bool is_positions() const { return positions.has_value(); }
+  const std::vector<std::string>& warnings() const {
+    return positions ? positions->warnings : clip.warnings;
+  }
+  int num_frames() const {
+    return static_cast<int>(positions ? positions->frames.size() : clip.frames.size());
+  }
 };
 
-absl::StatusOr<SourceClip> ReadSource(const std::string& path) {
+bool IsPositionFile(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  return ext == ".csv" || ext == ".CSV";
+}
+
+absl::StatusOr<SourceInput> ReadSource(const std::string& path) {
+  SourceInput source;
+  source.path = path;
+  if (IsPositionFile(path)) {
+    absl::StatusOr<PositionClip> positions = ReadPositionCsv(path);
+    if (!positions.ok()) return positions.status();
+    source.positions = *std::move(positions);
+    return source;
+  }
   absl::StatusOr<BvhClip> clip = ReadBvhFile(path);
   if (!clip.ok()) return clip.status();
   absl::StatusOr<SourceSkeleton> map = AutoMapSourceSkeleton(*clip);
   if (!map.ok()) {
     return absl::Status(map.status().code(), absl::StrCat(path, ": ", map.status().message()));
   }
-  return SourceClip{*std::move(clip), *std::move(map)};
+  source.clip = *std::move(clip);
+  source.map = *std::move(map);
+  return source;
+}
+
+// The actor's skeleton on the family's rest directions: bone lengths from the BVH skeleton,
+// or measured between the rig's joints over the first frames.
+absl::StatusOr<Skeleton> ActorSkeleton(const SourceInput& source, double scale,
+                                       const Skeleton& family_skeleton) {
+  if (source.positions) {
+    absl::StatusOr<Skeleton> s = EstimateSkeletonFromPositions(
+        *source.positions->layout, family_skeleton, source.positions->frames, kSkeletonFrames);
+    if (!s.ok()) return absl::Status(s.status().code(), absl::StrCat(source.path, ": ", s.status().message()));
+    return s;
+  }
+  absl::StatusOr<Skeleton> actor =
+      EstimateSourceActorSkeleton(source.clip, source.map, scale, family_skeleton);
+  if (!actor.ok()) return actor.status();
+  // A body posed like the capture's rest (a T-pose, say) would be too far from the template
+  // for its aura to follow.
+  return WithBoneLengths(family_skeleton, actor->BoneLengths());
+}
+
+// The actor's motion on `skeleton` (the source character's): bone directions of the BVH clip,
+// or the skeleton fitted to the rig's positions frame by frame (warm-started IK).
+absl::StatusOr<RetargetedMotion> SourceMotion(const SourceInput& source, const Skeleton& skeleton,
+                                              const RetargetOptions& options) {
+  if (!source.positions) return RetargetClip(source.clip, source.map, skeleton, options);
+  absl::StatusOr<JointPositionFitter> fitter =
+      JointPositionFitter::Create(*source.positions->layout, skeleton, PositionFitOptions{});
+  if (!fitter.ok()) return fitter.status();
+  RetargetedMotion motion;
+  motion.frame_time_s = source.positions->frame_time_s;
+  Pose pose = Pose::Rest(skeleton);
+  for (const JointPositionFrame& frame : source.positions->frames) {
+    fitter->Fit(frame, &pose);
+    motion.poses.push_back(pose);
+  }
+  return motion;
 }
 
 // A body fitted to the actor's bone lengths, with the average man's girth, built into the
 // template's family so that it shares the targets' aura topology.
-absl::StatusOr<CharacterModelPtr> FitSourceCharacter(const SourceClip& source, double scale,
+absl::StatusOr<CharacterModelPtr> FitSourceCharacter(const Skeleton& actor,
                                                      const BodyModel& body_model,
                                                      const FamilyTemplate& family,
                                                      const std::string& name) {
-  absl::StatusOr<Skeleton> actor = EstimateSourceActorSkeleton(
-      source.clip, source.map, scale, family.model.body.skeleton);
-  if (!actor.ok()) return actor.status();
-  // The actor's bone lengths on the family's rest directions: a body posed like the capture's
-  // rest (a T-pose, say) would be too far from the template for its aura to follow.
-  const Skeleton skeleton = WithBoneLengths(family.model.body.skeleton, actor->BoneLengths());
   const std::vector<BodyShape> cast = BuiltInCast();
-  Body body = body_model.MakeBodyForSkeleton(skeleton, cast.front());
+  Body body = body_model.MakeBodyForSkeleton(actor, cast.front());
   body.name = name;
   absl::StatusOr<CharacterModel> model = BuildCharacterModel(family, std::move(body));
   if (!model.ok()) return model.status();
   return std::make_shared<const CharacterModel>(*std::move(model));
+}
+
+// Metres per unit of joint-position files: given, or from a stated stature, or metres, checked
+// against a human stature so that millimetre files (Azure Kinect) do not pass silently.
+absl::StatusOr<double> PositionScale(std::array<SourceInput, 2>& sources,
+                                     const BatchRequest& request, const Skeleton& family_skeleton,
+                                     std::string* rule) {
+  auto stature = [&](const SourceInput& s) -> absl::StatusOr<double> {
+    absl::StatusOr<Skeleton> actor = ActorSkeleton(s, 1, family_skeleton);
+    if (!actor.ok()) return actor.status();
+    return actor->HeadJointHeight() / kHeadJointFraction;
+  };
+  double scale = 1;
+  if (request.source_scale > 0) {
+    scale = request.source_scale;
+    *rule = "given (--source-scale)";
+  } else if (request.source_height_m > 0) {
+    absl::StatusOr<double> h = stature(sources[0]);
+    if (!h.ok()) return h.status();
+    scale = request.source_height_m / *h;
+    *rule = absl::StrFormat("from a stated stature of %.3f m (--source-height)", request.source_height_m);
+  } else {
+    *rule = "1 (joint-position files are in metres unless --source-scale says otherwise)";
+  }
+  if (scale != 1)
+    for (SourceInput& s : sources)
+      for (JointPositionFrame& f : s.positions->frames) f *= scale;
+  for (const SourceInput& s : sources) {
+    absl::StatusOr<double> h = stature(s);
+    if (!h.ok()) return h.status();
+    if (*h < 0.8 || *h > 2.5)
+      return absl::InvalidArgumentError(absl::StrFormat(
+          "%s: at %g m per unit the actor would be %.3g m tall; give --source-scale (0.001 for "
+          "millimetres) or --source-height", s.path, scale, *h));
+  }
+  return scale;
 }
 
 }  // namespace
@@ -72,44 +173,60 @@ absl::StatusOr<BatchResult> RunBatchRetarget(const BatchRequest& request,
   absl::StatusOr<AssetDirectory> assets = LoadAssetDirectory(request.assets_dir);
   if (!assets.ok()) return assets.status();
 
-  std::array<SourceClip, 2> sources;
+  std::array<SourceInput, 2> sources;
   for (int i = 0; i < 2; ++i) {
-    absl::StatusOr<SourceClip> s = ReadSource(request.source_bvh[i]);
+    absl::StatusOr<SourceInput> s = ReadSource(request.sources[i]);
     if (!s.ok()) return s.status();
     sources[i] = *std::move(s);
-    for (const std::string& w : sources[i].clip.warnings) say(request.source_bvh[i] + ": " + w);
+    for (const std::string& w : sources[i].warnings()) say(request.sources[i] + ": " + w);
   }
-
-  // One scale for both actors: they share one world frame.
-  std::string scale_rule;
-  RetargetOptions motion_options;
-  if (request.source_scale > 0) {
-    motion_options.source_scale = request.source_scale;
-    scale_rule = "given (--source-scale)";
-  } else if (request.source_height_m > 0) {
-    motion_options.source_height_m = request.source_height_m;
-    scale_rule = absl::StrFormat("from a stated stature of %.3f m (--source-height)",
-                                 request.source_height_m);
-  } else if (sources[0].map.map_name == "canonical") {
-    motion_options.source_scale = 1.0;
-    scale_rule = "1 (canonical clip, metres)";
-  } else {
-    motion_options.source_height_m = kAssumedStature_m;
-    scale_rule = absl::StrFormat(
-        "assumed: a %.2f m stature (give --source-scale or --source-height)", kAssumedStature_m);
+  if (sources[0].is_positions() != sources[1].is_positions()) {
+    return absl::InvalidArgumentError(
+        "the two sources must both be BVH files or both joint-position files (.csv)");
   }
-  absl::StatusOr<double> scale = SourceScale(sources[0].clip, sources[0].map, motion_options);
-  if (!scale.ok()) return scale.status();
-  motion_options = RetargetOptions{*scale, 0, false};
-  say(absl::StrFormat("source scale %.5f m per file unit, %s", *scale, scale_rule));
+  const bool positions = sources[0].is_positions();
 
-  // Targets and source characters, all of one family.
+  // Targets, and the family every source character must belong to.
   std::array<RuntimeCharacter, 2> targets, source_characters;
   for (int i = 0; i < 2; ++i) {
     absl::StatusOr<CharacterModelPtr> t = assets->Find(request.targets[i]);
     if (!t.ok()) return t.status();
     targets[i] = MakeRuntimeCharacter(*t);
   }
+  absl::StatusOr<CharacterModelPtr> family_template =
+      assets->FamilyTemplateOf(targets[0].model->family);
+  if (!family_template.ok()) return family_template.status();
+  const Skeleton& family_skeleton = (*family_template)->body.skeleton;
+
+  // One scale for both actors: they share one world frame.
+  std::string scale_rule;
+  RetargetOptions motion_options;
+  absl::StatusOr<double> scale = 1.0;
+  if (positions) {
+    scale = PositionScale(sources, request, family_skeleton, &scale_rule);
+  } else {
+    if (request.source_scale > 0) {
+      motion_options.source_scale = request.source_scale;
+      scale_rule = "given (--source-scale)";
+    } else if (request.source_height_m > 0) {
+      motion_options.source_height_m = request.source_height_m;
+      scale_rule = absl::StrFormat("from a stated stature of %.3f m (--source-height)",
+                                   request.source_height_m);
+    } else if (sources[0].map.map_name == "canonical") {
+      motion_options.source_scale = 1.0;
+      scale_rule = "1 (canonical clip, metres)";
+    } else {
+      motion_options.source_height_m = kAssumedStature_m;
+      scale_rule = absl::StrFormat(
+          "assumed: a %.2f m stature (give --source-scale or --source-height)", kAssumedStature_m);
+    }
+    scale = SourceScale(sources[0].clip, sources[0].map, motion_options);
+  }
+  if (!scale.ok()) return scale.status();
+  motion_options = RetargetOptions{*scale, 0, false};
+  say(absl::StrFormat("source scale %.5f m per file unit, %s", *scale, scale_rule));
+
+  // Source characters: named, or fitted to each actor's skeleton.
   std::optional<BodyModel> body_model;
   std::vector<std::string> fallbacks;
   std::shared_ptr<const FamilyTemplate> family;
@@ -121,20 +238,18 @@ absl::StatusOr<BatchResult> RunBatchRetarget(const BatchRequest& request,
       continue;
     }
     if (!family) {
-      absl::StatusOr<CharacterModelPtr> tmpl = assets->FamilyTemplateOf(targets[i].model->family);
-      if (!tmpl.ok()) return tmpl.status();
-      say("fitting source bodies to the actors' skeletons (family " + (*tmpl)->family + ")");
+      say("fitting source bodies to the actors' skeletons (family " + (*family_template)->family + ")");
       body_model.emplace(BodyModel::Build());
-      family = FamilyTemplateFromModel(**tmpl);
+      family = FamilyTemplateFromModel(**family_template);
     }
+    absl::StatusOr<Skeleton> actor = ActorSkeleton(sources[i], *scale, family_skeleton);
+    if (!actor.ok()) return actor.status();
     absl::StatusOr<CharacterModelPtr> s =
-        FitSourceCharacter(sources[i], *scale, *body_model, *family, i == 0 ? "source_a" : "source_b");
+        FitSourceCharacter(*actor, *body_model, *family, i == 0 ? "source_a" : "source_b");
     if (!s.ok()) {
       // Some captures have proportions no body of the family can take on (the aura fit would
       // invert tets): use the family member closest in stature instead, and say so.
-      absl::StatusOr<Skeleton> actor = EstimateSourceActorSkeleton(
-          sources[i].clip, sources[i].map, *scale, family->model.body.skeleton);
-      const double actor_height = actor.ok() ? actor->HeadJointHeight() : 0;
+      const double actor_height = actor->HeadJointHeight();
       CharacterModelPtr best;
       for (const auto& [name, model] : assets->characters) {
         if (model->family != family->family || name.rfind("template_", 0) == 0) continue;
@@ -153,10 +268,11 @@ absl::StatusOr<BatchResult> RunBatchRetarget(const BatchRequest& request,
   }
 
   // Source motion on the source characters' skeletons.
+  if (positions) say("fitting the source characters' skeletons to the joint positions");
   std::array<RetargetedMotion, 2> motion;
   for (int i = 0; i < 2; ++i) {
-    absl::StatusOr<RetargetedMotion> m = RetargetClip(
-        sources[i].clip, sources[i].map, source_characters[i].model->body.skeleton, motion_options);
+    absl::StatusOr<RetargetedMotion> m =
+        SourceMotion(sources[i], source_characters[i].model->body.skeleton, motion_options);
     if (!m.ok()) return m.status();
     motion[i] = *std::move(m);
   }
@@ -249,11 +365,13 @@ absl::StatusOr<BatchResult> RunBatchRetarget(const BatchRequest& request,
 
   result.report = report.ToJson();
   result.report["method"] = RetargetMethodName(request.session.method);
-  result.report["sources"] = {request.source_bvh[0], request.source_bvh[1]};
+  result.report["sources"] = {request.sources[0], request.sources[1]};
   result.report["source_characters"] = {source_characters[0].model->body.name,
                                         source_characters[1].model->body.name};
   result.report["targets"] = {request.targets[0], request.targets[1]};
   result.report["source_character_fallbacks"] = fallbacks;
+  result.report["source_format"] = positions ? "joint_positions" : "bvh";
+  if (positions) result.report["source_layout"] = sources[0].positions->layout->name;
   result.report["source_scale_m_per_unit"] = *scale;
   result.report["source_scale_rule"] = scale_rule;
   result.report["frame_time_s"] = frame_time_s;

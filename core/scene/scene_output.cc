@@ -9,7 +9,7 @@ namespace aura::scene {
 
 absl::Status WriteSceneClips(const AuthoredScene& scene,
                              const std::array<const Skeleton*, 2>& skeletons,
-                             const std::string& dir) {
+                             const std::string& dir, const PositionLayout* positions) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) return absl::InvalidArgumentError("cannot create " + dir + ": " + ec.message());
@@ -19,6 +19,12 @@ absl::Status WriteSceneClips(const AuthoredScene& scene,
     const absl::Status status =
         WriteBvhFile(clip, (std::filesystem::path(dir) / names[i]).string());
     if (!status.ok()) return status;
+    if (!positions) continue;
+    const PositionClip rig =
+        PositionClipFromPoses(*positions, *skeletons[i], scene.poses[i], scene.frame_time_s);
+    const absl::Status rig_status =
+        WritePositionCsv(rig, (std::filesystem::path(dir) / (i == 0 ? "a.csv" : "b.csv")).string());
+    if (!rig_status.ok()) return rig_status;
   }
   return absl::OkStatus();
 }

@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <map>
 
+#include "core/motion/position_clip.h"
 #include "core/retarget/batch_retarget.h"
 #include "core/scene/scene_author.h"
 #include "core/scene/scene_output.h"
@@ -45,25 +46,28 @@ std::string SceneDir(scene::SceneKind kind) {
                        ("aura_quality_" + std::to_string(::getpid()) + "_" +
                         std::to_string(static_cast<int>(kind)));
   fs::create_directories(dir);
+  // Kinect v2 joint positions of the same motion too, for the joint-position input.
   const absl::Status written = scene::WriteSceneClips(
-      *authored, {&actors[0].model->body.skeleton, &actors[1].model->body.skeleton}, dir.string());
+      *authored, {&actors[0].model->body.skeleton, &actors[1].model->body.skeleton}, dir.string(),
+      &KinectV2Layout());
   EXPECT_TRUE(written.ok()) << written;
   return dirs.emplace(kind, dir.string()).first->second;
 }
 
 nlohmann::json Retarget(scene::SceneKind kind, const std::array<std::string, 2>& targets,
                         RetargetMethod method,
-                        double penetration_reweight = SessionOptions{}.penetration_reweight) {
+                        double penetration_reweight = SessionOptions{}.penetration_reweight,
+                        const std::string& extension = ".bvh") {
   const std::string dir = SceneDir(kind);
   BatchRequest request;
-  request.source_bvh = {dir + "/a.bvh", dir + "/b.bvh"};
+  request.sources = {dir + "/a" + extension, dir + "/b" + extension};
   request.targets = targets;
   request.source_characters = {"average_man", "average_woman"};
   request.assets_dir = AURA_TEST_CAST_DIR;
   request.out_dir = dir + "/" + RetargetMethodName(method) + "_" + targets[0] + "_" + targets[1];
   request.session.method = method;
   request.session.penetration_reweight = penetration_reweight;
-  request.out_dir += "_reweight_" + std::to_string(penetration_reweight);
+  request.out_dir += "_reweight_" + std::to_string(penetration_reweight) + extension;
   absl::StatusOr<BatchResult> result = RunBatchRetarget(request);
   EXPECT_TRUE(result.ok()) << result.status();
   return result.ok() ? result->report : nlohmann::json();
@@ -112,6 +116,65 @@ TEST(PenetrationReweightTest, HoldsTheHandOutOfThePartnersShoulder) {
   std::printf("  penetration max %.2f cm with the reweighting, %.2f cm without\n", with, without);
   EXPECT_LT(with, without - 0.2);
   EXPECT_GE(on["contact_preservation"].get<double>(), 0.9);
+}
+
+// A capture rig's joint positions of the handshake (what a Kinect v2 would record of the
+// authored motion: 25 points, no finger joints but the hand tip and thumb) retarget through
+// the same batch path: the skeleton fitted to the positions each frame, the interaction kept
+// as from the BVH clips, within the same bars.
+TEST(JointPositionInputTest, KinectPositionsOfTheHandshakeKeepItsInteraction) {
+  const std::array<std::string, 2> targets = {"tall", "heavy"};
+  const nlohmann::json csv = Retarget(scene::SceneKind::kHandshake, targets, RetargetMethod::kAura,
+                                      SessionOptions{}.penetration_reweight, ".csv");
+  const nlohmann::json bvh = Retarget(scene::SceneKind::kHandshake, targets, RetargetMethod::kAura);
+  ASSERT_TRUE(csv.contains("contact_preservation") && bvh.contains("contact_preservation"));
+  EXPECT_EQ(csv["source_format"], "joint_positions");
+  EXPECT_EQ(csv["source_layout"], "kinect_v2");
+  EXPECT_EQ(csv["frames"], bvh["frames"]);
+  const double contact = csv["contact_preservation"].get<double>();
+  const double penetration = csv["penetration_cm"]["max"].get<double>();
+  const double source_penetration = csv["penetration_cm"]["source_max"].get<double>();
+  std::printf("  handshake from Kinect v2 positions -> tall, heavy: contact %.3f (BVH %.3f), "
+              "penetration %.2f cm (source %.2f), bone %.2f deg\n",
+              contact, bvh["contact_preservation"].get<double>(), penetration, source_penetration,
+              csv["bone_direction_error_deg"]["mean"].get<double>());
+  EXPECT_GE(contact, 0.9);
+  EXPECT_LE(penetration, source_penetration + 1.0);
+  EXPECT_LE(csv["bone_direction_error_deg"]["mean"].get<double>(), 10.0);
+  EXPECT_GT(csv["solver"]["converged_fraction"].get<double>(), 0.9);
+}
+
+// Millimetre files (as Azure Kinect writes) are refused without a scale, by the actors'
+// implausible stature, and read with one; BVH and positions do not mix.
+TEST(JointPositionInputTest, MillimetreFilesNeedTheirScaleAndFormatsDoNotMix) {
+  const std::string dir = SceneDir(scene::SceneKind::kHandshake);
+  for (const char* actor : {"a", "b"}) {
+    absl::StatusOr<PositionClip> metres = ReadPositionCsv(dir + "/" + actor + ".csv", 1000.0);
+    ASSERT_TRUE(metres.ok()) << metres.status();
+    ASSERT_TRUE(WritePositionCsv(*metres, dir + "/" + actor + "_mm.csv").ok());
+  }
+  BatchRequest request;
+  request.sources = {dir + "/a_mm.csv", dir + "/b_mm.csv"};
+  request.targets = {"tall", "heavy"};
+  request.source_characters = {"average_man", "average_woman"};
+  request.assets_dir = AURA_TEST_CAST_DIR;
+  request.out_dir = dir + "/mm";
+  request.max_frames = 3;
+  absl::StatusOr<BatchResult> refused = RunBatchRetarget(request);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(std::string(refused.status().message()).find("--source-scale"), std::string::npos)
+      << refused.status();
+  request.source_scale = 0.001;
+  absl::StatusOr<BatchResult> scaled = RunBatchRetarget(request);
+  ASSERT_TRUE(scaled.ok()) << scaled.status();
+  EXPECT_EQ(scaled->report["frames"], 3);
+  EXPECT_DOUBLE_EQ(scaled->report["source_scale_m_per_unit"].get<double>(), 0.001);
+  request.sources = {dir + "/a.bvh", dir + "/b.csv"};
+  absl::StatusOr<BatchResult> mixed = RunBatchRetarget(request);
+  ASSERT_FALSE(mixed.ok());
+  EXPECT_NE(std::string(mixed.status().message()).find("both be BVH files or both"),
+            std::string::npos);
 }
 
 INSTANTIATE_TEST_SUITE_P(

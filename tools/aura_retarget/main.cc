@@ -21,7 +21,9 @@ int main(int argc, char** argv) {
   std::string method = "aura", report_path;
   int threads = 0;
   bool quiet = false;
-  app.add_option("--source", sources, "the two source BVH files (actor A, actor B), one world frame")
+  app.add_option("--source", sources, "the two source files (actor A, actor B), one world frame: BVH, or a capture rig's "
+                 "joint positions as CSV (*.csv: time_s then JOINT.x,JOINT.y,JOINT.z columns with "
+                 "Kinect v2 or Azure Kinect joint names; see core/motion/position_clip.h)")
       ->required()
       ->expected(2)
       ->check(CLI::ExistingFile);
@@ -36,7 +38,8 @@ int main(int argc, char** argv) {
   app.add_option("--method", method, "aura (default), no-spatial (Es off) or naive")
       ->check(CLI::IsMember({"aura", "no-spatial", "naive"}));
   app.add_option("--report", report_path, "write the quality report (JSON) here");
-  app.add_option("--source-scale", request.source_scale, "metres per BVH file unit")
+  app.add_option("--source-scale", request.source_scale, "metres per file unit (BVH; joint-position CSV: default 1, Azure Kinect's "
+                 "millimetres 0.001)")
       ->check(CLI::PositiveNumber);
   app.add_option("--source-height", request.source_height_m,
                  "the actors' stature in metres (sets the scale instead)")
@@ -81,7 +84,7 @@ int main(int argc, char** argv) {
     request.collision.hand_query_spacing_m = request.collision.query_spacing_m / 2;
   }
 
-  request.source_bvh = {sources[0], sources[1]};
+  request.sources = {sources[0], sources[1]};
   request.targets = {targets[0], targets[1]};
   if (!source_characters.empty()) request.source_characters = {source_characters[0], source_characters[1]};
   aura::ParseRetargetMethod(method, &request.session.method);

@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   std::string kind_name, out_dir, assets;
   double fps = 30, seconds = 4;
   std::vector<std::string> actors = {"average_man", "average_woman"};
-  std::string save_assets;
+  std::string save_assets, positions_layout;
   double aura_offset = 0;
   bool list = false, json = false, per_frame = false;
   app.add_option("--kind", kind_name, "shoulder-rub, hug, handshake or punch (see --list)");
@@ -92,6 +92,9 @@ int main(int argc, char** argv) {
   app.add_option("--save-assets", save_assets, "without --assets: save the built actors here");
   app.add_option("--aura-offset", aura_offset, "without --assets: aura offset d, metres")
       ->check(CLI::Range(0.03, 0.5));
+  app.add_option("--positions", positions_layout,
+                 "also write a.csv and b.csv: the joint positions a capture rig of this layout "
+                 "(kinect-v2, azure-kinect) would record (aura-retarget reads them)");
   app.add_flag("--list", list, "name the scene kinds and exit");
   app.add_flag("--json", json, "print a JSON summary (contact and penetration figures)");
   app.add_flag("--per-frame", per_frame, "with --json: per-frame contact and penetration (cm)");
@@ -113,6 +116,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "aura-scene: --out DIR is required\n");
     return 2;
   }
+  const aura::PositionLayout* layout = nullptr;
+  if (!positions_layout.empty()) {
+    const auto found = aura::FindPositionLayout(positions_layout);
+    if (!found.ok()) {
+      std::fprintf(stderr, "aura-scene: --positions: %s\n", std::string(found.status().message()).c_str());
+      return 2;
+    }
+    layout = *found;
+  }
   const auto models = LoadActors(assets, actors, aura_offset, save_assets);
   if (!models.ok()) {
     std::fprintf(stderr, "aura-scene: %s\n", std::string(models.status().message()).c_str());
@@ -129,7 +141,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const absl::Status written = aura::scene::WriteSceneClips(
-      *scene, {&(*models)[0]->body.skeleton, &(*models)[1]->body.skeleton}, out_dir);
+      *scene, {&(*models)[0]->body.skeleton, &(*models)[1]->body.skeleton}, out_dir, layout);
   if (!written.ok()) {
     std::fprintf(stderr, "aura-scene: %s\n", std::string(written.message()).c_str());
     return 1;
