@@ -22,6 +22,7 @@ nlohmann::json LoadJson(const LoadPlan& plan, const std::string& target, const s
   j["fps_per_stream"] = plan.fps;
   j["seconds"] = plan.seconds;
   j["ramp_seconds"] = plan.ramp_seconds;
+  j["phases"] = plan.align_phases ? "aligned" : "spread";
   j["wall_seconds"] = Round(r.wall_seconds, 0.001);
   j["frames_sent"] = r.frames_sent;
   j["frames_received"] = r.frames_received;

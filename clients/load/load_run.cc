@@ -40,8 +40,9 @@ LoadResult RunLoad(const client::Connection& connection, const LoadPlan& plan,
   std::vector<std::thread> threads;
   const auto start = Clock::now();
   for (int k = 0; k < plan.streams; ++k) {
+    const double phase_s = plan.align_phases ? 0.0 : k / (plan.streams * plan.fps);
     const auto opens_at = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
-                                      plan.ramp_seconds * k / plan.streams));
+                                      plan.ramp_seconds * k / plan.streams + phase_s));
     threads.emplace_back([&, k, opens_at] {
       std::this_thread::sleep_until(opens_at);
       aura::v1::SessionOpen session = plan.session;

@@ -1,5 +1,5 @@
 // The load itself: N concurrent Retarget streams, each at R frames/s for T seconds, started
-// evenly over a ramp, all over one shared channel (as a game server with many players would),
+// evenly over a ramp and offset in phase within a frame period (or aligned), all over one shared channel (as a game server with many players would),
 // each stream with its own threads so that one slow stream cannot hold back the others'
 // pacing. Everything is bounded: the frame count is fixed up front and every call has a
 // deadline, so a run always ends by itself.
@@ -21,6 +21,10 @@ struct LoadPlan {
   double fps = 60;
   double seconds = 10;
   double ramp_seconds = 0;  // stream k opens at k * ramp / N
+  // Independent clients send at unrelated instants: by default stream k also opens k / N of a
+  // frame period later, so the N streams' frames are spread evenly over each period. Aligned,
+  // every stream sends at the same instants: the worst-case burst for the server.
+  bool align_phases = false;
   aura::v1::SessionOpen session;  // same for every stream (label suffixed with its index)
 };
 

@@ -1,7 +1,8 @@
 // aura-load: a bounded load generator for a loopback aura-server.
 //
 //   aura-load --target 127.0.0.1:50051 --streams 4 --fps 60 --seconds 60 --scene hug
-//             [--scene-assets CAST_DIR] [--ramp-seconds 5] [--policy latest|queue] [--json]
+//             [--scene-assets CAST_DIR] [--ramp-seconds 5] [--align-phases]
+//             [--policy latest|queue] [--json]
 //   aura-load --target 127.0.0.1:50051 --streams 16 --fps 30 --seconds 20 --source a.bvh b.bvh
 //
 // Prints p50/p95/p99/max send -> receive latency, the server's solve time, their difference
@@ -53,6 +54,9 @@ int main(int argc, char** argv) {
   app.add_option("--seconds", plan.seconds, "length of each stream")->check(CLI::Range(0.1, 3600.0));
   app.add_option("--ramp-seconds", plan.ramp_seconds, "open the streams evenly over this time")
       ->check(CLI::Range(0.0, 600.0));
+  app.add_flag("--align-phases", plan.align_phases,
+               "every stream sends at the same instants (a burst); default: stream k is offset by "
+               "k/N of a frame period, as independent clients are");
   auto* scene_opt = app.add_option("--scene", scene.kind, "an aura-scene kind: hug, shoulder-rub, handshake, punch");
   auto* source_opt = app.add_option("--source", sources, "or a two-person BVH pair (A, B)")
                          ->expected(2)->check(CLI::ExistingFile)->excludes(scene_opt);
