@@ -5,7 +5,7 @@
 
 namespace aura {
 
-AabbTree::AabbTree(const std::vector<Eigen::AlignedBox3d>& boxes) : item_boxes_(boxes) {
+AabbTree::AabbTree(const std::vector<Eigen::AlignedBox3d>& boxes) {
   const int n = static_cast<int>(boxes.size());
   if (n == 0) return;
   items_.resize(static_cast<std::size_t>(n));
@@ -15,18 +15,25 @@ AabbTree::AabbTree(const std::vector<Eigen::AlignedBox3d>& boxes) : item_boxes_(
     centers[i] = boxes[i].center();
   }
   nodes_.reserve(static_cast<std::size_t>(2 * (n / kLeafSize + 1)));
-  BuildRange(0, n, centers);
+  BuildRange(0, n, boxes, centers);
+  leaf_boxes_.resize(static_cast<std::size_t>(n));
+  slot_of_item_.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    leaf_boxes_[i] = boxes[items_[i]];
+    slot_of_item_[items_[i]] = i;
+  }
 }
 
 // Builds the subtree over items_[begin, end) in preorder and returns its node index. The
 // split is at the median along the longest axis of the item centres, which bounds the depth
 // (what makes the fixed traversal stacks safe) whatever the item distribution.
-int AabbTree::BuildRange(int begin, int end, const std::vector<Eigen::Vector3d>& centers) {
+int AabbTree::BuildRange(int begin, int end, const std::vector<Eigen::AlignedBox3d>& boxes,
+                         const std::vector<Eigen::Vector3d>& centers) {
   const int index = static_cast<int>(nodes_.size());
   nodes_.emplace_back();
   Eigen::AlignedBox3d box, center_box;
   for (int i = begin; i < end; ++i) {
-    box.extend(item_boxes_[items_[i]]);
+    box.extend(boxes[items_[i]]);
     center_box.extend(centers[items_[i]]);
   }
   nodes_[index].box = box;
@@ -40,16 +47,16 @@ int AabbTree::BuildRange(int begin, int end, const std::vector<Eigen::Vector3d>&
   const int mid = begin + (end - begin) / 2;
   std::nth_element(items_.begin() + begin, items_.begin() + mid, items_.begin() + end,
                    [&](int a, int b) { return centers[a][axis] < centers[b][axis]; });
-  const int left = BuildRange(begin, mid, centers);
-  const int right = BuildRange(mid, end, centers);
+  const int left = BuildRange(begin, mid, boxes, centers);
+  const int right = BuildRange(mid, end, boxes, centers);
   nodes_[index].left = left;
   nodes_[index].right = right;
   return index;
 }
 
 void AabbTree::Refit(const std::vector<Eigen::AlignedBox3d>& boxes) {
-  assert(boxes.size() == item_boxes_.size() && "AabbTree::Refit: item count changed");
-  item_boxes_ = boxes;
+  assert(boxes.size() == leaf_boxes_.size() && "AabbTree::Refit: item count changed");
+  for (std::size_t i = 0; i < leaf_boxes_.size(); ++i) leaf_boxes_[i] = boxes[items_[i]];
   RefitNodes();
 }
 
@@ -60,7 +67,7 @@ void AabbTree::RefitNodes() {
     node.box.setEmpty();
     if (node.is_leaf()) {
       for (int i = node.begin; i < node.begin + node.count; ++i) {
-        node.box.extend(item_boxes_[items_[i]]);
+        node.box.extend(leaf_boxes_[i]);
       }
     } else {
       node.box.extend(nodes_[node.left].box);

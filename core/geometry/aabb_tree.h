@@ -37,7 +37,7 @@ class AabbTree {
   // (TriangleTree::Refit computes face boxes straight into the tree).
   template <typename SetBox>
   void RefitInPlace(SetBox&& set_box) {
-    for (int i = 0; i < static_cast<int>(item_boxes_.size()); ++i) set_box(i, &item_boxes_[i]);
+    for (int i = 0; i < static_cast<int>(leaf_boxes_.size()); ++i) set_box(items_[i], &leaf_boxes_[i]);
     RefitNodes();
   }
 
@@ -60,7 +60,7 @@ class AabbTree {
       if (!node.box.intersects(query)) continue;
       if (node.is_leaf()) {
         for (int i = node.begin; i < node.begin + node.count; ++i) {
-          if (item_boxes_[items_[i]].intersects(query)) visit(items_[i]);
+          if (leaf_boxes_[i].intersects(query)) visit(items_[i]);
         }
       } else {
         stack[top++] = node.left;
@@ -69,15 +69,19 @@ class AabbTree {
     }
   }
 
-  const Eigen::AlignedBox3d& item_box(int item) const { return item_boxes_[item]; }
+  const Eigen::AlignedBox3d& item_box(int item) const { return leaf_boxes_[slot_of_item_[item]]; }
 
  private:
-  int BuildRange(int begin, int end, const std::vector<Eigen::Vector3d>& centers);
+  int BuildRange(int begin, int end, const std::vector<Eigen::AlignedBox3d>& boxes,
+                 const std::vector<Eigen::Vector3d>& centers);
   void RefitNodes();
 
   std::vector<Node> nodes_;
   std::vector<int> items_;
-  std::vector<Eigen::AlignedBox3d> item_boxes_;
+  // Item boxes in leaf order (leaf_boxes_[i] bounds items_[i]): a refit and a leaf scan read
+  // them sequentially rather than scattered over the item order.
+  std::vector<Eigen::AlignedBox3d> leaf_boxes_;
+  std::vector<int> slot_of_item_;  // inverse of items_
 };
 
 }  // namespace aura
