@@ -32,6 +32,7 @@ ik::IkOptions IkOptionsFor(const SessionOptions& options) {
   ik.weights = options.weights;
   if (options.method == RetargetMethod::kNoSpatial) ik.weights.interaction = 0;
   ik.lm.max_iterations = options.max_iterations;
+  ik.lm.function_tolerance = options.function_tolerance;
   if (!options.solve_fingers) {
     for (auto& character : ik.optimize_joint) {
       for (int j = 0; j < kNumJoints; ++j) character[j] = !IsFingerJoint(j);

@@ -42,6 +42,9 @@ std::string SessionOptions::Validate() const {
   if (max_iterations < 1 || max_iterations > 200) {
     err << "max_iterations = " << max_iterations << " must be in [1, 200]; ";
   }
+  if (!(function_tolerance > 0 && function_tolerance < 1)) {
+    err << "function_tolerance = " << function_tolerance << " must be in (0, 1); ";
+  }
   if (!(frame_time_s > 0 && frame_time_s < 1)) {
     err << "frame_time_s = " << frame_time_s << " must be in (0, 1) s; ";
   }

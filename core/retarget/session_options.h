@@ -28,6 +28,12 @@ struct SessionOptions {
   double temporal_blend = 1.0;
   // Levenberg-Marquardt iterations per frame (warm-started from the previous frame).
   int max_iterations = 10;
+  // A frame's solve ends when an accepted step lowers the cost by less than this fraction.
+  // Warm-started from the previous frame, the steps after a 0.1% gain change almost no
+  // reported figure (on all four scenes against 1e-6: contact, penetration in cm, bone
+  // directions in degrees and interaction error in cm within 0.01, the jitter ratio within
+  // 0.01) and cost about half the solve time.
+  double function_tolerance = 1e-3;
   // Source frame period, seconds (foot-contact speeds); e.g. 1/30.
   double frame_time_s = 1.0 / 30.0;
   FootContactThresholds foot_contact;

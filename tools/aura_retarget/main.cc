@@ -51,6 +51,10 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--frame-step", request.frame_step, "use every n-th source frame")
       ->check(CLI::PositiveNumber);
+  app.add_option("--function-tolerance", request.session.function_tolerance,
+                 "end a frame's solve when a step lowers the cost by less than this fraction "
+                 "(default 1e-3)")
+      ->check(CLI::Range(1e-12, 0.5));
   app.add_option("--iterations", request.session.max_iterations, "LM iterations per frame")
       ->check(CLI::Range(1, 200));
   app.add_option("--temporal-blend", request.session.temporal_blend,
