@@ -96,6 +96,18 @@ CollisionModelPtr BuildCollisionModel(const CharacterModel& model,
       boxes.push_back(box);
     }
     part.rest_tree = AabbTree(boxes);
+    const std::vector<AabbTree::Node>& nodes = part.rest_tree.nodes();
+    part.leaf_vertex_offsets.assign(1, 0);
+    for (const AabbTree::Node& node : nodes) {
+      const size_t first = part.leaf_vertices.size();
+      for (int i = node.begin; node.is_leaf() && i < node.begin + node.count; ++i)
+        for (int k = 0; k < 4; ++k)
+          part.leaf_vertices.push_back(aura.T(part.tets[part.rest_tree.items()[i]], k));
+      std::sort(part.leaf_vertices.begin() + first, part.leaf_vertices.end());
+      part.leaf_vertices.erase(std::unique(part.leaf_vertices.begin() + first, part.leaf_vertices.end()),
+                               part.leaf_vertices.end());
+      part.leaf_vertex_offsets.push_back(static_cast<int>(part.leaf_vertices.size()));
+    }
     out->max_part_tets = std::max(out->max_part_tets, static_cast<int>(part.tets.size()));
   }
   return out;

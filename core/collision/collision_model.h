@@ -36,6 +36,11 @@ struct CollisionPart {
   // topology matters at run time: posed copies are refitted (cheaper than rebuilding, see
   // RefitVersusRebuild in tests/collision/posed_character_test.cc for the figures).
   AabbTree rest_tree;
+  // Per node of rest_tree, the distinct aura vertices of a leaf's tets (none for an internal
+  // node): leaf_vertices[leaf_vertex_offsets[n], leaf_vertex_offsets[n + 1]). A posed leaf's
+  // box is theirs, each vertex read once rather than once per tet around it.
+  std::vector<int> leaf_vertex_offsets;
+  std::vector<int> leaf_vertices;
   // max rest_signed_distance over the vertices of `tets`, metres (SD_max of eq. 10); 0 for a
   // part without tets.
   double max_signed_distance_m = 0;

@@ -31,7 +31,7 @@ void LocateInPart(const AuraMesh& aura, const PosedCharacter& aura_owner, int pa
   const CollisionPart& cp = aura_owner.collision().parts[part];
   const Eigen::AlignedBox3d query(point_world.array() - kQueryPadM,
                                   point_world.array() + kQueryPadM);
-  aura_owner.part_trees[part].ForEachOverlapping(query, [&](int item) {
+  aura_owner.part_trees[part].ForEachInOverlappingLeaves(query, [&](int item) {
     TetHit hit;
     hit.tet = cp.tets[item];
     if (PosedLocator(aura, aura_owner, hit.tet).Locate(point_world, &hit.barycentric) &&

@@ -26,17 +26,20 @@ inline Eigen::Vector3d SkinRow(const AuraMesh& aura, const SkinningTransforms& x
   return SkinVertex(aura.weights, xf, aura.V, v);
 }
 
-// Tet boxes and tree refit of the parts in `mask`, one task per part: the refits are
-// independent, and a tet's box only needs its four posed vertices.
-void RefitParts(const AuraMesh& aura, uint16_t mask, PosedCharacter* posed) {
+// Tree refit of the parts in `mask`, one task per part: the refits are independent. Leaf
+// boxes come straight from their tets' distinct posed vertices; no per-tet box is stored,
+// since the narrow phase tests the tets of a leaf exactly anyway, and writing and re-reading
+// a box per tet was most of the refit's cost.
+void RefitParts(uint16_t mask, PosedCharacter* posed) {
   tbb::parallel_for(0, kNumBodyParts, [&](int p) {
     if (!(mask & (1u << p))) return;
-    const std::vector<int>& tets = posed->collision().parts[p].tets;
+    const CollisionPart& part = posed->collision().parts[p];
     const Vertices& X = posed->aura_world;
-    posed->part_trees[p].RefitInPlace([&](int k, Eigen::AlignedBox3d* box) {
-      const int t = tets[k];
-      box->min() = box->max() = X.row(aura.T(t, 0)).transpose();
-      for (int c = 1; c < 4; ++c) box->extend(X.row(aura.T(t, c)).transpose());
+    posed->part_trees[p].RefitFromLeaves([&](int node, Eigen::AlignedBox3d* box) {
+      const int end = part.leaf_vertex_offsets[node + 1];
+      int i = part.leaf_vertex_offsets[node];
+      box->min() = box->max() = X.row(part.leaf_vertices[i]).transpose();
+      for (++i; i < end; ++i) box->extend(X.row(part.leaf_vertices[i]).transpose());
     });
   });
 }
@@ -98,7 +101,7 @@ void PoseParts(const CharacterModel& model, uint16_t part_mask,
                       }
                     });
   const Clock::time_point t1 = Clock::now();
-  if (new_parts != 0) RefitParts(aura, new_parts, posed);
+  if (new_parts != 0) RefitParts(new_parts, posed);
   posed->posed_parts |= new_parts;
   posed->times.skinning_s += Seconds(t0, t1);
   posed->times.refit_s += Seconds(t1, Clock::now());
@@ -118,7 +121,7 @@ void PoseRemainder(const CharacterModel& model, PosedCharacter* posed) {
                       }
                     });
   const Clock::time_point t1 = Clock::now();
-  RefitParts(aura, static_cast<uint16_t>(~posed->posed_parts), posed);
+  RefitParts(static_cast<uint16_t>(~posed->posed_parts), posed);
   posed->posed_parts = kAllParts;
   posed->skin_posed = true;
   posed->times.skinning_s += Seconds(t0, t1);

@@ -41,6 +41,44 @@ class AabbTree {
     RefitNodes();
   }
 
+  // Refits the node boxes only, each leaf's set by leaf_box(node_index, &box) (bounding the
+  // leaf's items however the caller likes, e.g. from their vertices): no item box is stored,
+  // so item_box() and ForEachOverlapping's per-item test are stale afterwards; query with
+  // ForEachInOverlappingLeaves. For items whose exact test is cheap next to computing and
+  // storing a box per item every frame (the posed aura's tets).
+  template <typename LeafBox>
+  void RefitFromLeaves(LeafBox&& leaf_box) {
+    for (int n = static_cast<int>(nodes_.size()) - 1; n >= 0; --n) {
+      Node& node = nodes_[n];
+      if (node.is_leaf()) {
+        leaf_box(n, &node.box);
+      } else {
+        node.box = nodes_[node.left].box;
+        node.box.extend(nodes_[node.right].box);
+      }
+    }
+  }
+
+  // Calls visit(item) for every item of every leaf whose box overlaps `query` (a superset of
+  // ForEachOverlapping's items). No allocation; safe to call concurrently on a const tree.
+  template <typename Visit>
+  void ForEachInOverlappingLeaves(const Eigen::AlignedBox3d& query, Visit&& visit) const {
+    if (nodes_.empty()) return;
+    int stack[kMaxStack];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+      const Node& node = nodes_[stack[--top]];
+      if (!node.box.intersects(query)) continue;
+      if (node.is_leaf()) {
+        for (int i = node.begin; i < node.begin + node.count; ++i) visit(items_[i]);
+      } else {
+        stack[top++] = node.left;
+        stack[top++] = node.right;
+      }
+    }
+  }
+
   bool empty() const { return nodes_.empty(); }
   // nodes()[0] is the root. Children always have larger indices than their parent.
   const std::vector<Node>& nodes() const { return nodes_; }

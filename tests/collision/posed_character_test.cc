@@ -52,13 +52,19 @@ TEST(PosedCharacterTest, MatchesReferenceSkinningAndRefitsTheTrees) {
     const CollisionPart& part = posed.collision().parts[p];
     const AabbTree& tree = posed.part_trees[p];
     ASSERT_EQ(tree.empty(), part.tets.empty()) << p;
-    for (std::size_t k = 0; k < part.tets.size(); ++k) {
-      for (int c = 0; c < 4; ++c) {
-        const V3 x = posed.aura_world.row(m.aura.T(part.tets[k], c)).transpose();
-        EXPECT_TRUE(tree.item_box(static_cast<int>(k)).contains(x));
-        EXPECT_TRUE(tree.nodes()[0].box.contains(x));
+    // Every posed tet lies in its leaf's box (and so in every box above it).
+    int tets_in_leaves = 0;
+    for (const AabbTree::Node& node : tree.nodes()) {
+      if (!node.is_leaf()) continue;
+      for (int i = node.begin; i < node.begin + node.count; ++i, ++tets_in_leaves) {
+        for (int c = 0; c < 4; ++c) {
+          const V3 x = posed.aura_world.row(m.aura.T(part.tets[tree.items()[i]], c)).transpose();
+          EXPECT_TRUE(node.box.contains(x));
+          EXPECT_TRUE(tree.nodes()[0].box.contains(x));
+        }
       }
     }
+    EXPECT_EQ(tets_in_leaves, static_cast<int>(part.tets.size()));
   }
 }
 
@@ -70,8 +76,10 @@ TEST(PosedCharacterTest, RefitVersusRebuild) {
   PoseCharacter(m, pose, &posed);
   AabbTree refitted = posed.part_trees[kPartPelvis];
   std::vector<Eigen::AlignedBox3d> boxes;  // the posed tets' boxes
-  for (std::size_t k = 0; k < posed.collision().parts[kPartPelvis].tets.size(); ++k) {
-    boxes.push_back(refitted.item_box(static_cast<int>(k)));
+  for (int t : posed.collision().parts[kPartPelvis].tets) {
+    Eigen::AlignedBox3d box;
+    for (int c = 0; c < 4; ++c) box.extend(posed.aura_world.row(m.aura.T(t, c)).transpose());
+    boxes.push_back(box);
   }
 
   using Clock = std::chrono::steady_clock;
