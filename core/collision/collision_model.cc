@@ -6,6 +6,15 @@
 #include <unordered_map>
 
 namespace aura {
+namespace {
+
+// Tets per leaf of a part's tree. A posed refit costs per node and a query per tet of every
+// leaf it reaches (no per-tet box, RefitFromLeaves): 8 halves the nodes of 4 and, measured
+// against the IK time of the same hug runs, lowers skinning + narrow phase from 1.17 to 1.03
+// of it; 16 gains nothing more.
+constexpr int kPartTreeLeafSize = 8;
+
+}  // namespace
 
 std::vector<int> PoissonDiskSubset(const Vertices& V, const std::vector<int>& candidates,
                                    double spacing_m) {
@@ -95,7 +104,7 @@ CollisionModelPtr BuildCollisionModel(const CharacterModel& model,
       for (int k = 0; k < 4; ++k) box.extend(aura.V.row(aura.T(t, k)).transpose());
       boxes.push_back(box);
     }
-    part.rest_tree = AabbTree(boxes);
+    part.rest_tree = AabbTree(boxes, kPartTreeLeafSize);
     const std::vector<AabbTree::Node>& nodes = part.rest_tree.nodes();
     part.leaf_vertex_offsets.assign(1, 0);
     for (const AabbTree::Node& node : nodes) {

@@ -5,7 +5,8 @@
 
 namespace aura {
 
-AabbTree::AabbTree(const std::vector<Eigen::AlignedBox3d>& boxes) {
+AabbTree::AabbTree(const std::vector<Eigen::AlignedBox3d>& boxes, int leaf_size) {
+  assert(leaf_size >= 1 && "AabbTree: leaf_size must be positive");
   const int n = static_cast<int>(boxes.size());
   if (n == 0) return;
   items_.resize(static_cast<std::size_t>(n));
@@ -14,8 +15,8 @@ AabbTree::AabbTree(const std::vector<Eigen::AlignedBox3d>& boxes) {
     items_[i] = i;
     centers[i] = boxes[i].center();
   }
-  nodes_.reserve(static_cast<std::size_t>(2 * (n / kLeafSize + 1)));
-  BuildRange(0, n, boxes, centers);
+  nodes_.reserve(static_cast<std::size_t>(2 * (n / leaf_size + 1)));
+  BuildRange(0, n, leaf_size, boxes, centers);
   leaf_boxes_.resize(static_cast<std::size_t>(n));
   slot_of_item_.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
@@ -27,7 +28,8 @@ AabbTree::AabbTree(const std::vector<Eigen::AlignedBox3d>& boxes) {
 // Builds the subtree over items_[begin, end) in preorder and returns its node index. The
 // split is at the median along the longest axis of the item centres, which bounds the depth
 // (what makes the fixed traversal stacks safe) whatever the item distribution.
-int AabbTree::BuildRange(int begin, int end, const std::vector<Eigen::AlignedBox3d>& boxes,
+int AabbTree::BuildRange(int begin, int end, int leaf_size,
+                         const std::vector<Eigen::AlignedBox3d>& boxes,
                          const std::vector<Eigen::Vector3d>& centers) {
   const int index = static_cast<int>(nodes_.size());
   nodes_.emplace_back();
@@ -37,7 +39,7 @@ int AabbTree::BuildRange(int begin, int end, const std::vector<Eigen::AlignedBox
     center_box.extend(centers[items_[i]]);
   }
   nodes_[index].box = box;
-  if (end - begin <= kLeafSize) {
+  if (end - begin <= leaf_size) {
     nodes_[index].begin = begin;
     nodes_[index].count = end - begin;
     return index;
@@ -47,8 +49,8 @@ int AabbTree::BuildRange(int begin, int end, const std::vector<Eigen::AlignedBox
   const int mid = begin + (end - begin) / 2;
   std::nth_element(items_.begin() + begin, items_.begin() + mid, items_.begin() + end,
                    [&](int a, int b) { return centers[a][axis] < centers[b][axis]; });
-  const int left = BuildRange(begin, mid, boxes, centers);
-  const int right = BuildRange(mid, end, boxes, centers);
+  const int left = BuildRange(begin, mid, leaf_size, boxes, centers);
+  const int right = BuildRange(mid, end, leaf_size, boxes, centers);
   nodes_[index].left = left;
   nodes_[index].right = right;
   return index;

@@ -10,9 +10,9 @@ namespace aura {
 
 class AabbTree {
  public:
-  // Leaves hold up to kLeafSize items. Median splits keep the depth below
-  // log2(#items) + 2, so a traversal stack of kMaxStack nodes cannot overflow for any item
-  // count that fits in an int.
+  // Leaves hold up to leaf_size items (kLeafSize unless the constructor is told). Median
+  // splits keep the depth below log2(#items) + 2, so a traversal stack of kMaxStack nodes
+  // cannot overflow for any item count that fits in an int.
   static constexpr int kLeafSize = 4;
   static constexpr int kMaxStack = 96;
 
@@ -27,7 +27,7 @@ class AabbTree {
 
   AabbTree() = default;
   // boxes[i] bounds item i (any frame; metres in this engine). Empty input gives an empty tree.
-  explicit AabbTree(const std::vector<Eigen::AlignedBox3d>& boxes);
+  explicit AabbTree(const std::vector<Eigen::AlignedBox3d>& boxes, int leaf_size = kLeafSize);
 
   // Recomputes every node box from new item boxes (same count and item order as at build),
   // keeping the topology. Cheap (linear), but the tree degrades if items move far.
@@ -110,7 +110,7 @@ class AabbTree {
   const Eigen::AlignedBox3d& item_box(int item) const { return leaf_boxes_[slot_of_item_[item]]; }
 
  private:
-  int BuildRange(int begin, int end, const std::vector<Eigen::AlignedBox3d>& boxes,
+  int BuildRange(int begin, int end, int leaf_size, const std::vector<Eigen::AlignedBox3d>& boxes,
                  const std::vector<Eigen::Vector3d>& centers);
   void RefitNodes();
 
