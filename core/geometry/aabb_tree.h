@@ -63,20 +63,9 @@ class AabbTree {
   // ForEachOverlapping's items). No allocation; safe to call concurrently on a const tree.
   template <typename Visit>
   void ForEachInOverlappingLeaves(const Eigen::AlignedBox3d& query, Visit&& visit) const {
-    if (nodes_.empty()) return;
-    int stack[kMaxStack];
-    int top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-      const Node& node = nodes_[stack[--top]];
-      if (!node.box.intersects(query)) continue;
-      if (node.is_leaf()) {
-        for (int i = node.begin; i < node.begin + node.count; ++i) visit(items_[i]);
-      } else {
-        stack[top++] = node.left;
-        stack[top++] = node.right;
-      }
-    }
+    ForEachOverlappingLeaf(query, [&](const Node& leaf) {
+      for (int i = leaf.begin; i < leaf.begin + leaf.count; ++i) visit(items_[i]);
+    });
   }
 
   bool empty() const { return nodes_.empty(); }
@@ -89,6 +78,16 @@ class AabbTree {
   // allocation; safe to call concurrently on a const tree.
   template <typename Visit>
   void ForEachOverlapping(const Eigen::AlignedBox3d& query, Visit&& visit) const {
+    ForEachOverlappingLeaf(query, [&](const Node& leaf) {
+      for (int i = leaf.begin; i < leaf.begin + leaf.count; ++i) {
+        if (leaf_boxes_[i].intersects(query)) visit(items_[i]);
+      }
+    });
+  }
+
+  // Calls visit_leaf(node) for every leaf whose box overlaps `query`.
+  template <typename VisitLeaf>
+  void ForEachOverlappingLeaf(const Eigen::AlignedBox3d& query, VisitLeaf&& visit_leaf) const {
     if (nodes_.empty()) return;
     int stack[kMaxStack];
     int top = 0;
@@ -97,9 +96,7 @@ class AabbTree {
       const Node& node = nodes_[stack[--top]];
       if (!node.box.intersects(query)) continue;
       if (node.is_leaf()) {
-        for (int i = node.begin; i < node.begin + node.count; ++i) {
-          if (leaf_boxes_[i].intersects(query)) visit(items_[i]);
-        }
+        visit_leaf(node);
       } else {
         stack[top++] = node.left;
         stack[top++] = node.right;
