@@ -43,9 +43,6 @@ struct SourceInput {
   const std::vector<std::string>& warnings() const {
     return positions ? positions->warnings : clip.warnings;
   }
-  int num_frames() const {
-    return static_cast<int>(positions ? positions->frames.size() : clip.frames.size());
-  }
 };
 
 bool IsPositionFile(const std::string& path) {
