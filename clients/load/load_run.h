@@ -1,6 +1,6 @@
 // The load itself: N concurrent Retarget streams, each at R frames/s for T seconds, started
-// evenly over a ramp and offset in phase within a frame period (or aligned), all over one shared channel (as a game server with many players would),
-// each stream with its own threads so that one slow stream cannot hold back the others'
+// evenly over a ramp and offset in phase within a frame period (or aligned), all over one
+// shared channel (as a game server with many players would), each stream with its own threads so that one slow stream cannot hold back the others'
 // pacing. Everything is bounded: the frame count is fixed up front and every call has a
 // deadline, so a run always ends by itself.
 #pragma once

@@ -93,7 +93,7 @@ Body BodyModel::MakeBody(const BodyShape& shape) const {
 Body BodyModel::MakeBodyForSkeleton(const Skeleton& target, const BodyShape& girth_from) const {
   const double ankle_y = 0.5 * (target.rest_positions(kLeftAnkle, 1) + target.rest_positions(kRightAnkle, 1));
   // Stature unit from the template's fractions: head joint 0.895 H, ankle 0.045 H.
-  const double unit = (target.rest_positions(kHead, 1) - ankle_y) / (0.895 - 0.045);
+  const double unit = (target.rest_positions(kHead, 1) - ankle_y) / (kHeadJointStatureFraction - 0.045);
   Body body = Make(target, girth_from, unit, ankle_y - 0.045 * unit);
   body.name = girth_from.name;
   return body;

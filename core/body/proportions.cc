@@ -47,7 +47,7 @@ Skeleton SkeletonForShape(const BodyShape& shape) {
   SetJoint(&s, kSpine2, {0, trunk(0.665), -0.008 * H});
   SetJoint(&s, kSpine3, {0, trunk(0.715), -0.004 * H});
   SetJoint(&s, kNeck, {0, neck_y, -0.012 * H});
-  SetJoint(&s, kHead, {0, 0.895 * H, 0.004 * H});
+  SetJoint(&s, kHead, {0, kHeadJointStatureFraction * H, 0.004 * H});
 
   // Left side; the right side is its mirror image (x -> -x).
   const double hip_x = 0.050 * H * hw;

@@ -117,6 +117,9 @@ CollisionModelPtr BuildCollisionModel(const CharacterModel& model,
                                part.leaf_vertices.end());
       part.leaf_vertex_offsets.push_back(static_cast<int>(part.leaf_vertices.size()));
     }
+    // Posed copies refit from leaf_vertices and are queried leaf-wise: the per-tet boxes
+    // would only be copied into every workspace.
+    part.rest_tree.DropItemBoxes();
     out->max_part_tets = std::max(out->max_part_tets, static_cast<int>(part.tets.size()));
   }
   return out;

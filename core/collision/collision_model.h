@@ -32,9 +32,10 @@ struct CollisionPart {
   // Every aura vertex of `tets` (rows of aura.V), increasing: what posing this part's
   // sub-mesh has to skin.
   std::vector<int> aura_vertices;
-  // Tree over `tets` (item k = tets[k]) built on the rest pose, character frame. Only its
-  // topology matters at run time: posed copies are refitted (cheaper than rebuilding, see
-  // RefitVersusRebuild in tests/collision/posed_character_test.cc for the figures).
+  // Tree over `tets` (item k = tets[k]) built on the rest pose, character frame, without its
+  // per-tet boxes (AabbTree::DropItemBoxes). Only its topology matters at run time: posed
+  // copies are refitted (cheaper than rebuilding, see RefitVersusRebuild in
+  // tests/collision/posed_character_test.cc for the figures).
   AabbTree rest_tree;
   // Per node of rest_tree, the distinct aura vertices of a leaf's tets (none for an internal
   // node): leaf_vertices[leaf_vertex_offsets[n], leaf_vertex_offsets[n + 1]). A posed leaf's

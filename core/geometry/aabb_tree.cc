@@ -18,11 +18,7 @@ AabbTree::AabbTree(const std::vector<Eigen::AlignedBox3d>& boxes, int leaf_size)
   nodes_.reserve(static_cast<std::size_t>(2 * (n / leaf_size + 1)));
   BuildRange(0, n, leaf_size, boxes, centers);
   leaf_boxes_.resize(static_cast<std::size_t>(n));
-  slot_of_item_.resize(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    leaf_boxes_[i] = boxes[items_[i]];
-    slot_of_item_[items_[i]] = i;
-  }
+  for (int i = 0; i < n; ++i) leaf_boxes_[i] = boxes[items_[i]];
 }
 
 // Builds the subtree over items_[begin, end) in preorder and returns its node index. The
@@ -57,25 +53,18 @@ int AabbTree::BuildRange(int begin, int end, int leaf_size,
 }
 
 void AabbTree::Refit(const std::vector<Eigen::AlignedBox3d>& boxes) {
-  assert(boxes.size() == leaf_boxes_.size() && "AabbTree::Refit: item count changed");
-  for (std::size_t i = 0; i < leaf_boxes_.size(); ++i) leaf_boxes_[i] = boxes[items_[i]];
+  assert(boxes.size() == items_.size() && "AabbTree::Refit: item count changed");
+  leaf_boxes_.resize(items_.size());
+  for (std::size_t i = 0; i < items_.size(); ++i) leaf_boxes_[i] = boxes[items_[i]];
   RefitNodes();
 }
 
 void AabbTree::RefitNodes() {
-  // Children follow their parent in preorder, so a reverse sweep sees children first.
-  for (int n = static_cast<int>(nodes_.size()) - 1; n >= 0; --n) {
-    Node& node = nodes_[n];
-    node.box.setEmpty();
-    if (node.is_leaf()) {
-      for (int i = node.begin; i < node.begin + node.count; ++i) {
-        node.box.extend(leaf_boxes_[i]);
-      }
-    } else {
-      node.box.extend(nodes_[node.left].box);
-      node.box.extend(nodes_[node.right].box);
-    }
-  }
+  RefitFromLeaves([this](int n, Eigen::AlignedBox3d* box) {
+    box->setEmpty();
+    const Node& leaf = nodes_[n];
+    for (int i = leaf.begin; i < leaf.begin + leaf.count; ++i) box->extend(leaf_boxes_[i]);
+  });
 }
 
 }  // namespace aura

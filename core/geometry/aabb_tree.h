@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cassert>
 #include <vector>
 
 namespace aura {
@@ -37,15 +38,16 @@ class AabbTree {
   // (TriangleTree::Refit computes face boxes straight into the tree).
   template <typename SetBox>
   void RefitInPlace(SetBox&& set_box) {
-    for (int i = 0; i < static_cast<int>(leaf_boxes_.size()); ++i) set_box(items_[i], &leaf_boxes_[i]);
+    leaf_boxes_.resize(items_.size());
+    for (int i = 0; i < static_cast<int>(items_.size()); ++i) set_box(items_[i], &leaf_boxes_[i]);
     RefitNodes();
   }
 
   // Refits the node boxes only, each leaf's set by leaf_box(node_index, &box) (bounding the
-  // leaf's items however the caller likes, e.g. from their vertices): no item box is stored,
-  // so item_box() and ForEachOverlapping's per-item test are stale afterwards; query with
-  // ForEachInOverlappingLeaves. For items whose exact test is cheap next to computing and
-  // storing a box per item every frame (the posed aura's tets).
+  // leaf's items however the caller likes, e.g. from their vertices): for items whose exact
+  // test is cheap next to computing and storing a box per item every frame (the posed aura's
+  // tets). Item boxes are not updated; query such a tree with ForEachInOverlappingLeaves (and
+  // drop the boxes it never reads with DropItemBoxes).
   template <typename LeafBox>
   void RefitFromLeaves(LeafBox&& leaf_box) {
     for (int n = static_cast<int>(nodes_.size()) - 1; n >= 0; --n) {
@@ -68,6 +70,10 @@ class AabbTree {
     });
   }
 
+  // Frees the item boxes of a tree that is only ever refitted with RefitFromLeaves and queried
+  // leaf-wise; ForEachOverlapping is unavailable until Refit or RefitInPlace sets them again.
+  void DropItemBoxes() { std::vector<Eigen::AlignedBox3d>().swap(leaf_boxes_); }
+
   bool empty() const { return nodes_.empty(); }
   // nodes()[0] is the root. Children always have larger indices than their parent.
   const std::vector<Node>& nodes() const { return nodes_; }
@@ -78,6 +84,7 @@ class AabbTree {
   // allocation; safe to call concurrently on a const tree.
   template <typename Visit>
   void ForEachOverlapping(const Eigen::AlignedBox3d& query, Visit&& visit) const {
+    assert(leaf_boxes_.size() == items_.size() && "AabbTree: item boxes were dropped");
     ForEachOverlappingLeaf(query, [&](const Node& leaf) {
       for (int i = leaf.begin; i < leaf.begin + leaf.count; ++i) {
         if (leaf_boxes_[i].intersects(query)) visit(items_[i]);
@@ -104,8 +111,6 @@ class AabbTree {
     }
   }
 
-  const Eigen::AlignedBox3d& item_box(int item) const { return leaf_boxes_[slot_of_item_[item]]; }
-
  private:
   int BuildRange(int begin, int end, int leaf_size, const std::vector<Eigen::AlignedBox3d>& boxes,
                  const std::vector<Eigen::Vector3d>& centers);
@@ -116,7 +121,6 @@ class AabbTree {
   // Item boxes in leaf order (leaf_boxes_[i] bounds items_[i]): a refit and a leaf scan read
   // them sequentially rather than scattered over the item order.
   std::vector<Eigen::AlignedBox3d> leaf_boxes_;
-  std::vector<int> slot_of_item_;  // inverse of items_
 };
 
 }  // namespace aura

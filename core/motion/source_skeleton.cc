@@ -9,6 +9,7 @@
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "core/motion/bvh_pose.h"
+#include "core/skeleton/skeleton.h"
 
 namespace aura {
 namespace {
@@ -233,7 +234,7 @@ double SourceRestStature(const BvhClip& clip, const SourceSkeleton& source) {
   if (h.has_end_site && h.end_site.y() > 0.5 * h.end_site.norm()) {
     return BvhEndSitePosition(clip, world, head).y() - floor;
   }
-  return (world.position[head].y() - floor) / 0.895;
+  return (world.position[head].y() - floor) / kHeadJointStatureFraction;
 }
 
 }  // namespace aura

@@ -26,8 +26,6 @@ namespace {
 
 constexpr double kAssumedStature_m = 1.70;
 
-// Head joint height over stature (Drillis & Contini, as core/body/proportions.h).
-constexpr double kHeadJointFraction = 0.895;
 // Frames of a joint-position clip whose segment lengths make the actor's skeleton.
 constexpr int kSkeletonFrames = 60;
 
@@ -77,7 +75,9 @@ absl::StatusOr<Skeleton> ActorSkeleton(const SourceInput& source, double scale,
   if (source.positions) {
     absl::StatusOr<Skeleton> s = EstimateSkeletonFromPositions(
         *source.positions->layout, family_skeleton, source.positions->frames, kSkeletonFrames);
-    if (!s.ok()) return absl::Status(s.status().code(), absl::StrCat(source.path, ": ", s.status().message()));
+    if (!s.ok()) {
+      return absl::Status(s.status().code(), absl::StrCat(source.path, ": ", s.status().message()));
+    }
     return s;
   }
   absl::StatusOr<Skeleton> actor =
@@ -128,7 +128,7 @@ absl::StatusOr<double> PositionScale(std::array<SourceInput, 2>& sources,
   auto stature = [&](const SourceInput& s) -> absl::StatusOr<double> {
     absl::StatusOr<Skeleton> actor = ActorSkeleton(s, 1, family_skeleton);
     if (!actor.ok()) return actor.status();
-    return actor->HeadJointHeight() / kHeadJointFraction;
+    return actor->HeadJointHeight() / kHeadJointStatureFraction;
   };
   double scale = 1;
   if (request.source_scale > 0) {

@@ -13,17 +13,16 @@ absl::Status WriteSceneClips(const AuthoredScene& scene,
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) return absl::InvalidArgumentError("cannot create " + dir + ": " + ec.message());
-  const char* names[2] = {"a.bvh", "b.bvh"};
+  const char* stems[2] = {"a", "b"};
   for (int i = 0; i < 2; ++i) {
     const BvhClip clip = MakeCanonicalClip(*skeletons[i], scene.poses[i], scene.frame_time_s);
-    const absl::Status status =
-        WriteBvhFile(clip, (std::filesystem::path(dir) / names[i]).string());
+    const std::filesystem::path stem = std::filesystem::path(dir) / stems[i];
+    const absl::Status status = WriteBvhFile(clip, stem.string() + ".bvh");
     if (!status.ok()) return status;
     if (!positions) continue;
     const PositionClip rig =
         PositionClipFromPoses(*positions, *skeletons[i], scene.poses[i], scene.frame_time_s);
-    const absl::Status rig_status =
-        WritePositionCsv(rig, (std::filesystem::path(dir) / (i == 0 ? "a.csv" : "b.csv")).string());
+    const absl::Status rig_status = WritePositionCsv(rig, stem.string() + ".csv");
     if (!rig_status.ok()) return rig_status;
   }
   return absl::OkStatus();

@@ -37,6 +37,11 @@ struct Skeleton {
 // capture on an A-pose body): motion is mapped by bone directions, so lengths are what count.
 Skeleton WithBoneLengths(const Skeleton& shape, const std::array<double, kNumJoints>& lengths);
 
+// Head joint height over stature (Drillis & Contini): what the body model builds with
+// (core/body/proportions.h) and what source statures are estimated by when only the head
+// joint's height is known.
+inline constexpr double kHeadJointStatureFraction = 0.895;
+
 struct Pose {
   // World position of the root joint (pelvis), metres.
   Eigen::Vector3d root_position = Eigen::Vector3d::Zero();

@@ -21,9 +21,10 @@ int main(int argc, char** argv) {
   std::string method = "aura", report_path;
   int threads = 0;
   bool quiet = false;
-  app.add_option("--source", sources, "the two source files (actor A, actor B), one world frame: BVH, or a capture rig's "
-                 "joint positions as CSV (*.csv: time_s then JOINT.x,JOINT.y,JOINT.z columns with "
-                 "Kinect v2 or Azure Kinect joint names; see core/motion/position_clip.h)")
+  app.add_option("--source", sources,
+                 "the two source files (actor A, actor B), one world frame: BVH, or a capture "
+                 "rig's joint positions as CSV (*.csv: time_s then JOINT.x,JOINT.y,JOINT.z "
+                 "columns with Kinect v2 or Azure Kinect joint names; core/motion/position_clip.h)")
       ->required()
       ->expected(2)
       ->check(CLI::ExistingFile);
@@ -38,7 +39,8 @@ int main(int argc, char** argv) {
   app.add_option("--method", method, "aura (default), no-spatial (Es off) or naive")
       ->check(CLI::IsMember({"aura", "no-spatial", "naive"}));
   app.add_option("--report", report_path, "write the quality report (JSON) here");
-  app.add_option("--source-scale", request.source_scale, "metres per file unit (BVH; joint-position CSV: default 1, Azure Kinect's "
+  app.add_option("--source-scale", request.source_scale,
+                 "metres per file unit (BVH; joint-position CSV: default 1, Azure Kinect's "
                  "millimetres 0.001)")
       ->check(CLI::PositiveNumber);
   app.add_option("--source-height", request.source_height_m,
