@@ -69,6 +69,8 @@ CollisionModelPtr BuildCollisionModel(const CharacterModel& model,
   out->num_skin_vertices = aura.num_skin_vertices;
   out->num_tets = aura.NumTets();
   out->tet_neighbors = ComputeTetNeighbors(aura.T);
+  out->rest_skin_tree = std::make_shared<const TriangleTree>(model.body.skin);
+  out->skin_face_tets = SkinFaceTets(aura, model.body.skin);
 
   for (int t = 0; t < aura.NumTets(); ++t) {
     CollisionPart& part = out->parts[aura.tet_part[t]];

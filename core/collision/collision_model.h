@@ -14,9 +14,11 @@
 #include <vector>
 
 #include "core/aura/body_parts.h"
+#include "core/aura/skin_face_tets.h"
 #include "core/character/character_model.h"
 #include "core/geometry/aabb_tree.h"
 #include "core/geometry/tet_adjacency.h"
+#include "core/geometry/triangle_tree.h"
 
 namespace aura {
 
@@ -52,6 +54,10 @@ struct CollisionModel {
   // Face neighbours of every aura tet (the whole mesh, across parts), for the narrow
   // phase's walk from a point's previous tet.
   TetNeighbors tet_neighbors;
+  // The rest skin's triangle tree (posed copies are refitted: the penetration guard's inside
+  // test) and, per skin face, the aura tet it bounds (skin_face_tets.h).
+  std::shared_ptr<const TriangleTree> rest_skin_tree;
+  std::vector<SkinFaceTet> skin_face_tets;
   int num_aura_vertices = 0;
   int num_skin_vertices = 0;
   int num_tets = 0;

@@ -17,6 +17,16 @@
 
 namespace aura {
 
+// The batch program's session defaults: the streaming ones plus two rounds of the penetration
+// guard (session_options.h), since converting a clip can spend the milliseconds that a live
+// stream cannot. On the four generated scenes onto three target pairs they take the deepest
+// target penetration of the hugs from 2.9-5.2 cm to 1.8-4.0 cm.
+inline SessionOptions BatchSessionOptions() {
+  SessionOptions options;
+  options.guard_rounds = 2;
+  return options;
+}
+
 struct BatchRequest {
   // Actor A, actor B, in one shared world frame: two BVH files, or two joint-position CSV
   // files (*.csv, core/motion/position_clip.h).
@@ -34,7 +44,7 @@ struct BatchRequest {
   double source_height_m = 0;
   int max_frames = 0;   // 0: all
   int frame_step = 1;   // use every n-th source frame
-  SessionOptions session;
+  SessionOptions session = BatchSessionOptions();
   // Which source skin vertices are located in the partner's aura (collision_model.h).
   CollisionModelOptions collision;
 };

@@ -97,11 +97,16 @@ RetargetSession::RetargetSession(std::array<RuntimeCharacter, 2> sources,
     naive_scale_[i] = t.rest_positions(kPelvis, 1) / s.rest_positions(kPelvis, 1);
   }
   points_.reserve(options_.max_interaction_points);
-  constraints_.reserve(options_.max_interaction_points);
+  constraints_.reserve(options_.max_interaction_points +
+                       2 * PenetrationGuardOptions{}.max_per_target * options_.guard_rounds);
   point_errors_m_.reserve(options_.max_interaction_points);
   if (options_.method != RetargetMethod::kNaive) {
     ik_ = std::make_unique<ik::TwoCharacterIk>(IkCharacterOf(*targets_[0].model),
                                                IkCharacterOf(*targets_[1].model), ik_options);
+  }
+  if (options_.method == RetargetMethod::kAura && options_.guard_rounds > 0) {
+    PenetrationGuardOptions guard;
+    guard_ = std::make_unique<PenetrationGuard>(targets_, guard);
   }
 }
 
@@ -211,15 +216,10 @@ const FrameResult& RetargetSession::Process(const std::array<Pose, 2>& source_po
       const int inside = ReweightPenetratingConstraints();
       if (round == 0) result_.penetrating_constraints = inside;
       if (inside == 0) break;
-      const ik::IkSummary again = ik_->Solve(constraints_, ik_targets_, &solution_,
-                                             has_previous_ ? &previous_ : nullptr);
-      result_.ik.iterations += again.iterations;
-      result_.ik.accepted_steps += again.accepted_steps;
-      result_.ik.final_cost = again.final_cost;
-      result_.ik.final_energies = again.final_energies;
-      result_.ik.termination = again.termination;
-      result_.ik.converged = again.converged;
+      SolveAgain();
     }
+    result_.guarded_vertices = 0;
+    if (guard_) GuardPenetration();
     if (has_previous_ && options_.temporal_blend < 1) {
       for (int i = 0; i < 2; ++i) {
         ik::BlendPoses(previous_[i], solution_[i], options_.temporal_blend, &solution_[i]);
@@ -240,12 +240,44 @@ const FrameResult& RetargetSession::Process(const std::array<Pose, 2>& source_po
   return result_;
 }
 
-int RetargetSession::ReweightPenetratingConstraints() {
+void RetargetSession::SkinSolution() {
   for (int i = 0; i < 2; ++i) {
     const Skeleton& skeleton = targets_[i].model->body.skeleton;
     ForwardKinematics(skeleton, solution_[i], &scratch_joints_);
     ComputeSkinningTransforms(skeleton, scratch_joints_, &target_skinning_[i]);
   }
+}
+
+void RetargetSession::SolveAgain() {
+  const ik::IkSummary again =
+      ik_->Solve(constraints_, ik_targets_, &solution_, has_previous_ ? &previous_ : nullptr);
+  result_.ik.iterations += again.iterations;
+  result_.ik.accepted_steps += again.accepted_steps;
+  result_.ik.final_cost = again.final_cost;
+  result_.ik.final_energies = again.final_energies;
+  result_.ik.termination = again.termination;
+  result_.ik.converged = again.converged;
+}
+
+void RetargetSession::GuardPenetration() {
+  // The guard's weight follows the frame's Es weights (eq. 10 normalises them per part, so
+  // their scale depends on how many points there are); a frame without points has none to
+  // follow and uses that of one point in a part of 64.
+  double mean_weight = 0;
+  for (const ik::InteractionConstraint& c : constraints_) mean_weight += c.weight;
+  mean_weight = constraints_.empty() ? 1.0 / 64 : mean_weight / constraints_.size();
+  const double weight = options_.guard_weight * mean_weight;
+  for (int round = 0; round < options_.guard_rounds; ++round) {
+    SkinSolution();
+    const int found = guard_->Find(target_skinning_, weight, &constraints_);
+    result_.guarded_vertices += found;
+    if (found == 0) break;
+    SolveAgain();
+  }
+}
+
+int RetargetSession::ReweightPenetratingConstraints() {
+  SkinSolution();
   // Paper eq. (1) for one aura row of target i (skin rows are the skin).
   const auto skinned = [&](int i, int v) {
     const AuraMesh& aura = targets_[i].model->aura;

@@ -6,8 +6,9 @@
 // partner's aura (broad phase on cylinders; LBS of only the aura parts and skin vertices it
 // pairs; narrow phase on their refitted tet trees) -> the same (tet, barycentric) points in the
 // targets' auras become Es constraints (eqs. 6, 7, 9, 10) -> one Levenberg-Marquardt solve
-// over both targets (eq. 8), warm-started from the previous frame (and optionally a second,
-// SessionOptions::penetration_reweight) -> the paper's temporal interpolation.
+// over both targets (eq. 8), warm-started from the previous frame (optionally solved again:
+// SessionOptions::penetration_reweight, and the penetration guard, penetration_guard.h) ->
+// the paper's temporal interpolation.
 //
 // Model/workspace split: the four characters are shared, immutable models; the session owns
 // every buffer, sized at Create, so Process allocates nothing in the steady state.
@@ -22,6 +23,7 @@
 #include "core/collision/interaction_points.h"
 #include "core/collision/posed_character.h"
 #include "core/ik/two_character_ik.h"
+#include "core/retarget/penetration_guard.h"
 #include "core/retarget/runtime_character.h"
 #include "core/retarget/session_options.h"
 
@@ -43,6 +45,7 @@ struct FrameResult {
   int interaction_points = 0;          // points used this frame (both directions)
   int dropped_points = 0;              // points past max_interaction_points
   int penetrating_constraints = 0;     // reweighted and solved again (penetration_reweight)
+  int guarded_vertices = 0;            // penetration guard constraints, all rounds
   ik::IkSummary ik;                    // default-initialised for the naive method
   std::array<std::array<bool, kFootJoints.size()>, 2> foot_contact{};  // per source actor
   StageTimes times;
@@ -87,6 +90,12 @@ class RetargetSession {
   // Multiplies the weight of every constraint whose target skin vertex is below the partner
   // target's skin at solution_ (SessionOptions::penetration_reweight); returns how many.
   int ReweightPenetratingConstraints();
+  // The targets' skinning transforms at solution_ (target_skinning_).
+  void SkinSolution();
+  // Penetration guard rounds (SessionOptions::guard_rounds).
+  void GuardPenetration();
+  // One more solve of constraints_, warm-started, its counts added to result_.ik.
+  void SolveAgain();
   void MeasureInteractionError();
 
   std::array<RuntimeCharacter, 2> sources_, targets_;
@@ -97,6 +106,7 @@ class RetargetSession {
   std::vector<ik::InteractionConstraint> constraints_;
   std::vector<double> point_errors_m_;
   std::unique_ptr<ik::TwoCharacterIk> ik_;
+  std::unique_ptr<PenetrationGuard> guard_;
   std::array<ik::DirectionSet, 2> source_directions_;
   std::array<ik::CharacterTargets, 2> ik_targets_;
   std::array<FootContactDetector, 2> contact_detectors_;

@@ -54,6 +54,12 @@ std::string SessionOptions::Validate() const {
   if (penetration_rounds < 0 || penetration_rounds > 10) {
     err << "penetration_rounds = " << penetration_rounds << " must be in [0, 10]; ";
   }
+  if (guard_rounds < 0 || guard_rounds > 10) {
+    err << "guard_rounds = " << guard_rounds << " must be in [0, 10]; ";
+  }
+  if (!(guard_weight > 0 && guard_weight <= 1e6)) {
+    err << "guard_weight = " << guard_weight << " must be in (0, 1e6]; ";
+  }
   if (max_ik_constraints < 0) {
     err << "max_ik_constraints = " << max_ik_constraints << " must be >= 0; ";
   }

@@ -10,6 +10,7 @@
 #include <span>
 #include <vector>
 
+#include "core/aura/skin_face_tets.h"
 #include "core/character/character_model.h"
 #include "core/geometry/triangle_tree.h"
 #include "core/ik/ik_types.h"
@@ -40,10 +41,7 @@ class PartnerSurface {
   const CharacterModel& model_;
   TriangleTree rest_tree_;
   Vertices normals_;
-  std::vector<int> face_tet_;     // skin face -> aura tet holding it
-  std::vector<int> face_corner_;  // skin face -> corner (0..3) of that tet not on the face
-  // Per face: for each face corner k, the tet corner holding it.
-  std::vector<Eigen::Vector3i> face_slots_;
+  std::vector<SkinFaceTet> face_tets_;  // per skin face
 };
 
 // The patch laid on `surface` around site point `site_rest` (partner rest frame): the contact

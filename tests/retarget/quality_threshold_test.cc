@@ -57,7 +57,8 @@ std::string SceneDir(scene::SceneKind kind) {
 nlohmann::json Retarget(scene::SceneKind kind, const std::array<std::string, 2>& targets,
                         RetargetMethod method,
                         double penetration_reweight = SessionOptions{}.penetration_reweight,
-                        const std::string& extension = ".bvh") {
+                        const std::string& extension = ".bvh",
+                        int guard_rounds = BatchSessionOptions().guard_rounds) {
   const std::string dir = SceneDir(kind);
   BatchRequest request;
   request.sources = {dir + "/a" + extension, dir + "/b" + extension};
@@ -67,7 +68,9 @@ nlohmann::json Retarget(scene::SceneKind kind, const std::array<std::string, 2>&
   request.out_dir = dir + "/" + RetargetMethodName(method) + "_" + targets[0] + "_" + targets[1];
   request.session.method = method;
   request.session.penetration_reweight = penetration_reweight;
-  request.out_dir += "_reweight_" + std::to_string(penetration_reweight) + extension;
+  request.session.guard_rounds = guard_rounds;
+  request.out_dir += "_reweight_" + std::to_string(penetration_reweight) + "_guard_" +
+                     std::to_string(guard_rounds) + extension;
   absl::StatusOr<BatchResult> result = RunBatchRetarget(request);
   EXPECT_TRUE(result.ok()) << result.status();
   return result.ok() ? result->report : nlohmann::json();
@@ -107,13 +110,31 @@ TEST_P(QualityThresholdTest, AuraKeepsTheInteractionAndNaiveLosesIt) {
 TEST(PenetrationReweightTest, HoldsTheHandOutOfThePartnersShoulder) {
   const std::array<std::string, 2> targets = {"short", "thin"};
   const nlohmann::json on =
-      Retarget(scene::SceneKind::kShoulderRub, targets, RetargetMethod::kAura, 8.0);
+      Retarget(scene::SceneKind::kShoulderRub, targets, RetargetMethod::kAura, 8.0, ".bvh", 0);
   const nlohmann::json off =
-      Retarget(scene::SceneKind::kShoulderRub, targets, RetargetMethod::kAura, 1.0);
+      Retarget(scene::SceneKind::kShoulderRub, targets, RetargetMethod::kAura, 1.0, ".bvh", 0);
   ASSERT_TRUE(on.contains("penetration_cm") && off.contains("penetration_cm"));
   const double with = on["penetration_cm"]["max"].get<double>();
   const double without = off["penetration_cm"]["max"].get<double>();
   std::printf("  penetration max %.2f cm with the reweighting, %.2f cm without\n", with, without);
+  EXPECT_LT(with, without - 0.2);
+  EXPECT_GE(on["contact_preservation"].get<double>(), 0.9);
+}
+
+// The penetration guard (penetration_guard.h, on in batch) on the shoulder rub onto tall +
+// heavy, where the tall hand sinks into the heavy shoulder without it: shallower with it, the
+// contact kept.
+TEST(PenetrationGuardTest, PushesTheHandOutOfThePartnersShoulder) {
+  const std::array<std::string, 2> targets = {"tall", "heavy"};
+  const double reweight_off = SessionOptions{}.penetration_reweight;
+  const nlohmann::json on =
+      Retarget(scene::SceneKind::kShoulderRub, targets, RetargetMethod::kAura, reweight_off, ".bvh", 2);
+  const nlohmann::json off =
+      Retarget(scene::SceneKind::kShoulderRub, targets, RetargetMethod::kAura, reweight_off, ".bvh", 0);
+  ASSERT_TRUE(on.contains("penetration_cm") && off.contains("penetration_cm"));
+  const double with = on["penetration_cm"]["max"].get<double>();
+  const double without = off["penetration_cm"]["max"].get<double>();
+  std::printf("  penetration max %.2f cm with the guard, %.2f cm without\n", with, without);
   EXPECT_LT(with, without - 0.2);
   EXPECT_GE(on["contact_preservation"].get<double>(), 0.9);
 }

@@ -69,6 +69,16 @@ int main(int argc, char** argv) {
   app.add_option("--penetration-rounds", request.session.penetration_rounds,
                  "re-solves per frame at most for --penetration-reweight")
       ->check(CLI::Range(0, 10));
+  app.add_option("--guard-rounds", request.session.guard_rounds,
+                 "penetration guard: after the solve, target skin vertices inside the other target "
+                 "get a constraint to the partner's surface and the frame is solved again, at "
+                 "most this many times (0 = off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 10));
+  app.add_option("--guard-weight", request.session.guard_weight,
+                 "weight of the penetration guard's constraints, times the frame's mean Es weight")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-3, 1e6));
   app.add_option("--smoothness", request.session.weights.smoothness,
                  "weight of the optional temporal smoothness energy (0 = off)")
       ->check(CLI::NonNegativeNumber);
