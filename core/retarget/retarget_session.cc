@@ -96,18 +96,20 @@ RetargetSession::RetargetSession(std::array<RuntimeCharacter, 2> sources,
     root_height_offset_m_[i] = t.rest_positions(kPelvis, 1) - s.rest_positions(kPelvis, 1);
     naive_scale_[i] = t.rest_positions(kPelvis, 1) / s.rest_positions(kPelvis, 1);
   }
-  points_.reserve(options_.max_interaction_points);
-  constraints_.reserve(options_.max_interaction_points +
-                       2 * PenetrationGuardOptions{}.max_per_target * options_.guard_rounds);
-  point_errors_m_.reserve(options_.max_interaction_points);
   if (options_.method != RetargetMethod::kNaive) {
     ik_ = std::make_unique<ik::TwoCharacterIk>(IkCharacterOf(*targets_[0].model),
                                                IkCharacterOf(*targets_[1].model), ik_options);
   }
+  // Each guard round appends at most max_per_target constraints per target.
+  int guard_constraints = 0;
   if (options_.method == RetargetMethod::kAura && options_.guard_rounds > 0) {
-    PenetrationGuardOptions guard;
+    const PenetrationGuardOptions guard;
     guard_ = std::make_unique<PenetrationGuard>(targets_, guard);
+    guard_constraints = 2 * guard.max_per_target * options_.guard_rounds;
   }
+  points_.reserve(options_.max_interaction_points);
+  constraints_.reserve(options_.max_interaction_points + guard_constraints);
+  point_errors_m_.reserve(options_.max_interaction_points);
 }
 
 void RetargetSession::Reset() {
@@ -248,6 +250,12 @@ void RetargetSession::SkinSolution() {
   }
 }
 
+double RetargetSession::MeanConstraintWeight() const {
+  double sum = 0;
+  for (const ik::InteractionConstraint& c : constraints_) sum += c.weight;
+  return sum / static_cast<double>(constraints_.size());
+}
+
 void RetargetSession::SolveAgain() {
   const ik::IkSummary again =
       ik_->Solve(constraints_, ik_targets_, &solution_, has_previous_ ? &previous_ : nullptr);
@@ -263,10 +271,8 @@ void RetargetSession::GuardPenetration() {
   // The guard's weight follows the frame's Es weights (eq. 10 normalises them per part, so
   // their scale depends on how many points there are); a frame without points has none to
   // follow and uses that of one point in a part of 64.
-  double mean_weight = 0;
-  for (const ik::InteractionConstraint& c : constraints_) mean_weight += c.weight;
-  mean_weight = constraints_.empty() ? 1.0 / 64 : mean_weight / constraints_.size();
-  const double weight = options_.guard_weight * mean_weight;
+  const double weight =
+      options_.guard_weight * (constraints_.empty() ? 1.0 / 64 : MeanConstraintWeight());
   for (int round = 0; round < options_.guard_rounds; ++round) {
     SkinSolution();
     const int found = guard_->Find(target_skinning_, weight, &constraints_);
@@ -285,9 +291,7 @@ int RetargetSession::ReweightPenetratingConstraints() {
   };
   // A contact arriving from far (S near 1, eq. 10) weighs almost nothing, so a penetrating
   // constraint is raised to at least the mean weight before the factor.
-  double mean_weight = 0;
-  for (const ik::InteractionConstraint& c : constraints_) mean_weight += c.weight;
-  mean_weight /= static_cast<double>(constraints_.size());
+  const double mean_weight = MeanConstraintWeight();
   int inside = 0;
   for (ik::InteractionConstraint& c : constraints_) {
     const int partner = 1 - c.character;

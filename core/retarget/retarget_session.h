@@ -94,6 +94,8 @@ class RetargetSession {
   void SkinSolution();
   // Penetration guard rounds (SessionOptions::guard_rounds).
   void GuardPenetration();
+  // Mean weight of constraints_ (not empty).
+  double MeanConstraintWeight() const;
   // One more solve of constraints_, warm-started, its counts added to result_.ik.
   void SolveAgain();
   void MeasureInteractionError();

@@ -1,3 +1,4 @@
 aura_test(retarget_test SOURCES retarget_session_test.cc quality_threshold_test.cc
+          ${AURA_SOURCE_ROOT}/tests/common/heap_counter.cc
           penetration_guard_test.cc
           DEPS aura_retarget aura_scene NEEDS_CAST)

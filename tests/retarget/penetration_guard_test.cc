@@ -5,6 +5,7 @@
 #include "core/aura/skin_face_tets.h"
 #include "core/geometry/tetrahedron.h"
 #include "core/skinning/linear_blend.h"
+#include "tests/common/heap_counter.h"
 #include "tests/retarget/cast_fixture.h"
 
 namespace aura {
@@ -134,6 +135,34 @@ TEST(PenetrationGuard, FindsTheVerticesInsideThePartnerAndPointsJustOutsideIt) {
     EXPECT_GT(inside, 0);
     EXPECT_EQ(missed, 0) << "target " << i << ": " << missed << " of " << inside << " missed";
   }
+}
+
+// The guard runs on the per-frame path of a batch session: after the first frame it allocates
+// nothing.
+TEST(PenetrationGuard, SteadyStateFramesAllocateNothing) {
+  const std::array<RuntimeCharacter, 2> c = {Character("average_man"), Character("heavy")};
+  PenetrationGuard guard(c, PenetrationGuardOptions{});
+  std::vector<ik::InteractionConstraint> constraints;
+  constraints.reserve(2 * PenetrationGuardOptions{}.max_per_target);
+  std::array<Pose, 2> poses = {Pose::Rest(c[0].model->body.skeleton),
+                               Pose::Rest(c[1].model->body.skeleton)};
+  poses[1].local_rotations[kPelvis] = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY());
+  std::vector<std::array<SkinningTransforms, 2>> transforms;
+  for (int f = 0; f < 8; ++f) {
+    poses[1].root_position.z() = 0.23 + 0.005 * f;
+    transforms.push_back(TransformsOf(c, poses));
+  }
+  const auto frame = [&](int f) {
+    constraints.clear();
+    return guard.Find(transforms[f], 1.0, &constraints);
+  };
+  ASSERT_GT(frame(0), 10);
+  frame(1);
+  int found = 0;
+  const testing_heap::AllocationCounter allocations;
+  for (int f = 2; f < 8; ++f) found += frame(f);
+  EXPECT_EQ(allocations.count(), 0);
+  EXPECT_GT(found, 0);
 }
 
 }  // namespace
