@@ -80,8 +80,29 @@ void CollectCandidates(const CollisionModel& skin_owner, const PartPairs& pairs,
 
 }  // namespace
 
-CollisionWorkspace::CollisionWorkspace(int max_points, bool temporal_coherence)
-    : max_points_(max_points), temporal_coherence_(temporal_coherence) {
+const char* InteractionFalloffName(InteractionFalloff falloff) {
+  return falloff == InteractionFalloff::kPaper ? "paper" : "contact";
+}
+
+bool ParseInteractionFalloff(const std::string& name, InteractionFalloff* falloff) {
+  for (InteractionFalloff f : {InteractionFalloff::kPaper, InteractionFalloff::kContact}) {
+    if (name == InteractionFalloffName(f)) {
+      *falloff = f;
+      return true;
+    }
+  }
+  return false;
+}
+
+double InteractionFalloffWeight(InteractionFalloff falloff, double s) {
+  if (falloff == InteractionFalloff::kPaper) return 1.0 - s * s;
+  const double near = (1.0 - s) * (1.0 - s);
+  return near * near;
+}
+
+CollisionWorkspace::CollisionWorkspace(int max_points, bool temporal_coherence,
+                                       InteractionFalloff falloff)
+    : max_points_(max_points), temporal_coherence_(temporal_coherence), falloff_(falloff) {
   assert(max_points > 0);
 }
 
@@ -188,7 +209,7 @@ void FindInteractionPoints(const CharacterModel& a, PosedCharacter* pa, const Ch
     }
     // S lies in [0, 1] up to the containment tolerance; clamp so w stays in [0, 1].
     const double s = sd_max > 0 ? std::clamp(sd / sd_max, 0.0, 1.0) : 0.0;
-    p.weight = (1.0 - s * s) / count[p.skin_character][p.part];
+    p.weight = InteractionFalloffWeight(ws->falloff(), s) / count[p.skin_character][p.part];
   }
   stats.num_points = static_cast<int>(out->size());
   const Clock::time_point t3 = Clock::now();

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <string>
 #include <vector>
 
 #include "core/character/character_model.h"
@@ -28,11 +29,25 @@ struct InteractionPoint {
                            // of the family, which is what makes eq. 7 possible)
   Eigen::Vector4d barycentric = Eigen::Vector4d::Zero();  // eq. (6), order of aura.T's row
   int part = 0;  // body part (sub-mesh) of aura_tet in the partner's aura
-  // Eq. (10): w = (1 - S^2) / N_part, S = SD(t) / SD_max(part), SD(t) the barycentric
+  // Eq. (10): w = f(S) / N_part, S = SD(t) / SD_max(part), SD(t) the barycentric
   // interpolation of the partner's rest_signed_distance, SD_max the largest over the
-  // sub-mesh, N_part the number of points kept this frame in that sub-mesh. In [0, 1].
+  // sub-mesh, N_part the number of points kept this frame in that sub-mesh, f the
+  // workspace's InteractionFalloff. In [0, 1].
   double weight = 0;
 };
+
+// How the weight of eq. (10) falls off with a point's relative depth S in the partner's aura.
+enum class InteractionFalloff {
+  kPaper,  // f(S) = 1 - S^2, the paper's
+  // f(S) = (1 - S)^4: contacts dominate. The paper's profile gives a point halfway out
+  // through the aura 0.75 of a contact's weight, so the back of a fist, a few centimetres
+  // from the partner, holds the fist's front off the partner's skin as firmly as the contact
+  // pulls it on; here that point gets 0.06.
+  kContact,
+};
+const char* InteractionFalloffName(InteractionFalloff falloff);
+bool ParseInteractionFalloff(const std::string& name, InteractionFalloff* falloff);
+double InteractionFalloffWeight(InteractionFalloff falloff, double s);
 
 // Default capacity: the interaction points of a full embrace of two 7k-vertex skins stay
 // well below this (every skin vertex of both characters would be 14k).
@@ -58,11 +73,13 @@ struct CollisionStats {
 class CollisionWorkspace {
  public:
   // `temporal_coherence`: walk from each vertex's previous tet first (narrow_phase.h); off,
-  // every frame is located from scratch by tree queries.
+  // every frame is located from scratch by tree queries. `falloff`: eq. (10)'s profile.
   explicit CollisionWorkspace(int max_points = kDefaultMaxInteractionPoints,
-                              bool temporal_coherence = true);
+                              bool temporal_coherence = true,
+                              InteractionFalloff falloff = InteractionFalloff::kContact);
   int max_points() const { return max_points_; }
   bool temporal_coherence() const { return temporal_coherence_; }
+  InteractionFalloff falloff() const { return falloff_; }
 
   // Forgets the previous frame (a new clip, a jump in time): the next frame is located from
   // scratch. Allocation-free.
@@ -84,6 +101,7 @@ class CollisionWorkspace {
  private:
   int max_points_;
   bool temporal_coherence_;
+  InteractionFalloff falloff_;
 };
 
 // Fills `out` with the interaction points of the posed characters (pa, pb: PoseJoints or

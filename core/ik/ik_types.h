@@ -59,15 +59,18 @@ struct CharacterTargets {
   int num_positions = 0;
 };
 
-// The length unit of the position energies Es (eq. 9), Eb (eq. 12) and Eg (eq. 13): their
-// residuals are measured in decimetres, i.e. each squared residual in m^2 is multiplied by
-// kPositionEnergyScale. The lambdas are the paper's, which leaves their units unsaid; in
-// metres a 5 cm contact error would cost about as much as one bone 5 degrees off (Ed's
-// residuals are unit direction vectors), and lambda_s = 3 could not hold a contact against
-// the 50-odd direction terms: on the four generated scenes retargeted to three target pairs,
-// metres kept contact_preservation at 0.40-1.0, decimetres at 0.85-1.0 with every mean bone
-// direction error under 3 degrees.
-inline constexpr double kPositionEnergyUnitM = 0.1;
+// The length unit of the position energies Es (eq. 9), Eb (eq. 12) and Eg (eq. 13): each
+// squared residual in m^2 is multiplied by kPositionEnergyScale. The lambdas are the
+// paper's, which leaves their units unsaid, and Ed's residuals are unit direction vectors,
+// so this unit sets how many degrees of bone direction a centimetre of contact is worth.
+// Measured on the four generated scenes retargeted to three target pairs (12 batch runs,
+// kContact weights, penetration guard on; in bounds: contact_preservation >= 0.9,
+// penetration at most 1 cm deeper than the source's, mean bone direction error <= 10
+// degrees): decimetres keep 7 runs in bounds (contact_preservation down to 0.69: a fist
+// stays 2 cm off a thinner partner's torso); 5 cm keeps 10; 3 cm all 12 (contact
+// 0.967-1.0, mean bone direction error at most 4.4 degrees); 1 cm 10 again, too stiff:
+// holding every contact, a hug sinks 6-7 cm into the partner.
+inline constexpr double kPositionEnergyUnitM = 0.03;
 inline constexpr double kPositionEnergyScale = 1.0 / (kPositionEnergyUnitM * kPositionEnergyUnitM);
 
 // Energy weights lambda of eq. (8); the paper's values are the defaults.

@@ -374,6 +374,13 @@ absl::StatusOr<BatchResult> RunBatchRetarget(const BatchRequest& request,
   result.report["frame_time_s"] = frame_time_s;
   result.report["query_spacing_m"] = {{"body", request.collision.query_spacing_m},
                                       {"hands", request.collision.hand_query_spacing_m}};
+  const ik::EnergyWeights& w = request.session.weights;
+  result.report["energy_weights"] = {
+      {"interaction", w.interaction}, {"direction", w.direction},     {"root", w.root},
+      {"contact", w.contact},         {"joint_angle", w.joint_angle}, {"smoothness", w.smoothness}};
+  result.report["interaction_falloff"] =
+      InteractionFalloffName(request.session.interaction_falloff);
+  result.report["guard_rounds"] = request.session.guard_rounds;
   return result;
 }
 

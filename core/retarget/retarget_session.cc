@@ -81,9 +81,11 @@ RetargetSession::RetargetSession(std::array<RuntimeCharacter, 2> sources,
     : sources_(std::move(sources)),
       targets_(std::move(targets)),
       options_(options),
-      collision_(options.max_interaction_points, options.temporal_coherence),
-      contact_detectors_{FootContactDetector(sources_[0].model->body.skeleton, options.foot_contact),
-                         FootContactDetector(sources_[1].model->body.skeleton, options.foot_contact)} {
+      collision_(options.max_interaction_points, options.temporal_coherence,
+                 options.interaction_falloff),
+      contact_detectors_{
+          FootContactDetector(sources_[0].model->body.skeleton, options.foot_contact),
+          FootContactDetector(sources_[1].model->body.skeleton, options.foot_contact)} {
   const ik::IkOptions ik_options = IkOptionsFor(options_);
   for (int i = 0; i < 2; ++i) {
     posed_sources_[i] = std::make_unique<PosedCharacter>(sources_[i].collision);

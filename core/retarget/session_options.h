@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "core/collision/interaction_points.h"
 #include "core/ik/ik_types.h"
 #include "core/retarget/foot_contact.h"
 
@@ -39,6 +40,11 @@ struct SessionOptions {
   FootContactThresholds foot_contact;
   // Largest number of interaction points kept per frame (the rest are dropped and counted).
   int max_interaction_points = 4096;
+  // Profile of eq. (10)'s weights (interaction_points.h). With the paper's, 9 of the 12
+  // quality runs (ik_types.h) stay in bounds: a fist punching a taller, thinner partner than
+  // the source's stays 1-2.6 cm off the torso (punch onto short + thin: contact_preservation
+  // 0.882), and a hug onto short + thin keeps 0.854 of its contacts. kContact keeps all 12.
+  InteractionFalloff interaction_falloff = InteractionFalloff::kContact;
   // Walk each skin vertex from its tet of the previous frame before the narrow phase proper
   // (narrow_phase.h): the same points at a fraction of the cost in close contact.
   bool temporal_coherence = true;

@@ -27,7 +27,9 @@ struct TwoBoxes {
   CollisionWorkspace ws;
   std::vector<InteractionPoint> points;
 
-  explicit TwoBoxes(int max_points = kDefaultMaxInteractionPoints) : ws(max_points) {}
+  explicit TwoBoxes(int max_points = kDefaultMaxInteractionPoints,
+                    InteractionFalloff falloff = InteractionFalloff::kPaper)
+      : ws(max_points, /*temporal_coherence=*/true, falloff) {}
   void Run(const Pose& pose_a, const Pose& pose_b) {
     PoseCharacter(model, pose_a, &pa);
     PoseCharacter(model, pose_b, &pb);
@@ -43,8 +45,14 @@ struct TwoBoxes {
 
 // B moved by (-0.15, -0.25, -0.15): its torso hat spans x, z in [-0.25, -0.05] and y in
 // [-0.15, -0.05], so exactly one skin vertex of A, its corner 0 at (-0.1, -0.1, -0.1), lies
-// inside, 0.05 m above B's skin: SD = 0.05, S = 0.5, w = (1 - 0.25) / 1.
+// inside, 0.05 m above B's skin: SD = 0.05, S = 0.5, w = (1 - 0.25) / 1 (the paper's
+// profile; (1 - 0.5)^4 with kContact).
 TEST(InteractionPointsTest, VertexInsidePartnerAuraHasItsTetBarycentricsAndWeight) {
+  TwoBoxes contact(kDefaultMaxInteractionPoints, InteractionFalloff::kContact);
+  contact.Run(contact.At(V3::Zero()), contact.At(V3(-0.15, -0.25, -0.15)));
+  ASSERT_EQ(contact.points.size(), 1u);
+  EXPECT_NEAR(contact.points[0].weight, 0.0625, 1e-12);
+
   TwoBoxes s;
   s.Run(s.At(V3::Zero()), s.At(V3(-0.15, -0.25, -0.15)));
   ASSERT_EQ(s.points.size(), 1u);
@@ -99,6 +107,23 @@ TEST(InteractionPointsTest, BothDirectionsAndPerPartNormalisation) {
   FindInteractionPoints(s.model, &s.pb, s.model, &s.pa, &s.ws, &s.points);
   ASSERT_EQ(s.points.size(), 4u);
   EXPECT_EQ(s.points[0].skin_character, 0);
+}
+
+TEST(InteractionPointsTest, FalloffProfilesKnownValues) {
+  for (double s : {0.0, 0.25, 0.5, 1.0}) {
+    EXPECT_DOUBLE_EQ(InteractionFalloffWeight(InteractionFalloff::kPaper, s), 1 - s * s);
+    EXPECT_DOUBLE_EQ(InteractionFalloffWeight(InteractionFalloff::kContact, s),
+                     (1 - s) * (1 - s) * (1 - s) * (1 - s));
+  }
+  for (InteractionFalloff f : {InteractionFalloff::kPaper, InteractionFalloff::kContact}) {
+    InteractionFalloff parsed =
+        f == InteractionFalloff::kPaper ? InteractionFalloff::kContact : InteractionFalloff::kPaper;
+    ASSERT_TRUE(ParseInteractionFalloff(InteractionFalloffName(f), &parsed));
+    EXPECT_EQ(parsed, f);
+  }
+  InteractionFalloff unchanged = InteractionFalloff::kContact;
+  EXPECT_FALSE(ParseInteractionFalloff("steep", &unchanged));
+  EXPECT_EQ(unchanged, InteractionFalloff::kContact);
 }
 
 TEST(InteractionPointsTest, MovingThePartnerAwayRemovesAllPoints) {

@@ -140,11 +140,19 @@ TEST(IkSolver, FullProblemLowersTheCostAndReportsEveryEnergy) {
 
 // The solver stops once a step gains less than function_tolerance (1e-6) of the cost, so a
 // warm start from its answer may still creep a few steps along a flat valley, but no more
-// than a few, and it never loses what was found.
+// than a few, and it never loses what was found. The 60 random constraints contradict each
+// other: weighted in the position unit of ik_types.h they leave a valley so flat that the
+// relative-gain test may stop anywhere along it (144 iterations cold, then 141 more from the
+// answer), so the position energies are weighted here as in a 10 cm unit, where the valley
+// has a bottom to find.
 TEST(IkSolver, WarmStartFromTheSolutionTakesFewIterations) {
   FullProblem p;
+  const double decimetres = (kPositionEnergyUnitM / 0.1) * (kPositionEnergyUnitM / 0.1);
+  for (InteractionConstraint& c : p.constraints) c.weight *= decimetres;
   IkOptions options;
   options.lm.max_iterations = 200;
+  options.weights.root *= decimetres;
+  options.weights.contact *= decimetres;
   TwoCharacterIk ik(p.a.View(), p.b.View(), options);
   std::array<Pose, 2> poses = p.start;
   const IkSummary first = ik.Solve(p.constraints, p.targets, &poses);

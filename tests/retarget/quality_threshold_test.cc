@@ -1,14 +1,15 @@
 // The engine's quality bar on short generated scenes (the engine issue's "done means", here on
 // 1.5 s clips so the suite stays fast; the full-length table comes from aura-retarget): a
-// shoulder rub and a handshake authored on the average pair, retargeted by the batch program's
-// own path onto pairs of other heights and builds. (Not here, open gaps of the engine: the
-// shoulder rub onto tall + heavy keeps the contact but its penetration, 2.5 cm, is more than
-// 1 cm over the source's 0.7 cm; onto short + thin the 1.5 s clip's fast release sinks the
-// short hand 1.8 cm into the thin shoulder against the source's 0.4 cm, while the full 4 s
-// clip stays within 1 cm. PenetrationReweightTest shows the option that narrows it.) The
-// aura method must keep
-// contact_preservation >= 0.9, hold the penetration within 1 cm of the source's, and keep the
-// bone directions within 10 degrees; the naive method, on the same runs, must lose the contact.
+// shoulder rub, a handshake and a punch authored on the average pair, retargeted by the batch
+// program's own path onto pairs of other heights and builds. The punch onto short + thin is
+// the case the contact falloff of eq. (10) exists for (session_options.h): with the paper's
+// profile its fist stays off the thin torso (contact 0.86). (Not here: the shoulder rub onto
+// tall + heavy is within the bars but its naive retargeting keeps the contact too, 0.94; a
+// hug compressed into 1.5 s, onto short + thin, sinks 3.6 cm into the partner against the
+// source's 0.9 cm, where the 4 s hug of the table stays within 1 cm.) The aura method must
+// keep contact_preservation >= 0.9, hold the penetration within 1 cm of the source's, and
+// keep the bone directions within 10 degrees; the naive method, on the same runs, must lose
+// the contact.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -202,7 +203,9 @@ INSTANTIATE_TEST_SUITE_P(
     ShortScenes, QualityThresholdTest,
     testing::Values(Case{scene::SceneKind::kShoulderRub, {"heavy", "short"}},
                     Case{scene::SceneKind::kHandshake, {"tall", "heavy"}},
-                    Case{scene::SceneKind::kHandshake, {"short", "thin"}}),
+                    Case{scene::SceneKind::kHandshake, {"short", "thin"}},
+                    Case{scene::SceneKind::kShoulderRub, {"short", "thin"}},
+                    Case{scene::SceneKind::kPunch, {"short", "thin"}}),
     [](const testing::TestParamInfo<Case>& info) {
       std::string name = std::string(scene::SceneKindName(info.param.kind)) + "_" +
                          info.param.targets[0] + "_" + info.param.targets[1];

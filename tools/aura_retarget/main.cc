@@ -83,6 +83,12 @@ int main(int argc, char** argv) {
                  "weight of the optional temporal smoothness energy (0 = off)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--lambda-s", request.session.weights.interaction, "weight of Es (eq. 9)");
+  std::string falloff = aura::InteractionFalloffName(request.session.interaction_falloff);
+  app.add_option("--interaction-falloff", falloff,
+                 "how the weight of an interaction point falls off with its depth S in the "
+                 "partner's aura (eq. 10): contact = (1 - S)^4, paper = 1 - S^2")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"contact", "paper"}));
   app.add_option("--lambda-d", request.session.weights.direction, "weight of Ed (eq. 11)");
   app.add_option("--lambda-b", request.session.weights.root, "weight of Eb (eq. 12)");
   app.add_option("--lambda-g", request.session.weights.contact, "weight of Eg (eq. 13)");
@@ -104,6 +110,7 @@ int main(int argc, char** argv) {
   request.targets = {targets[0], targets[1]};
   if (!source_characters.empty()) request.source_characters = {source_characters[0], source_characters[1]};
   aura::ParseRetargetMethod(method, &request.session.method);
+  aura::ParseInteractionFalloff(falloff, &request.session.interaction_falloff);
   std::unique_ptr<tbb::global_control> limit;
   if (threads > 0) {
     limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
