@@ -117,6 +117,9 @@ class AuraEngine : public RetargetSessionEngine {
                                         config.weights.root,        config.weights.contact,
                                         config.weights.joint_angle, config.weights.smoothing};
     options.frame_time_s = config.frame_time_s;
+    options.guard_rounds = config.guard_rounds;
+    options.interaction_falloff =
+        config.paper_falloff ? InteractionFalloff::kPaper : InteractionFalloff::kContact;
     absl::StatusOr<std::unique_ptr<RetargetSession>> session =
         RetargetSession::Create(sources, targets, options);
     if (!session.ok()) return session.status();
@@ -140,6 +143,7 @@ class AuraEngine : public RetargetSessionEngine {
     out->diagnostics.interaction_points = r.interaction_points;
     out->diagnostics.energy = r.ik.final_cost;
     out->diagnostics.iterations = r.ik.iterations;
+    out->diagnostics.guarded_vertices = r.guarded_vertices;
     out->diagnostics.solve_time_us =
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
     return FrameOutcome::kOk;

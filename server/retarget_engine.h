@@ -66,6 +66,8 @@ struct SessionConfig {
   std::array<CharacterModelPtr, 2> targets;  // never null
   SessionWeights weights;
   double frame_time_s = 1.0 / 30;  // source frame period (SessionOpen.frame_rate_hz)
+  int guard_rounds = 0;            // SessionOpen.penetration_guard_rounds (0: off)
+  bool paper_falloff = false;      // SessionOpen.interaction_falloff == PAPER_FALLOFF
   std::string label;  // for logs only
 };
 
@@ -93,6 +95,7 @@ struct FrameDiagnostics {
   double energy = 0;  // eq. (8) at the returned poses
   int iterations = 0;
   double solve_time_us = 0;  // the engine's own measure of its solve
+  int guarded_vertices = 0;  // penetration guard constraints added (0 when it is off)
 };
 
 // The answer to one frame: both target poses (same conventions as Pose in skeleton.h).

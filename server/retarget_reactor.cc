@@ -283,6 +283,7 @@ void RetargetReactor::WorkerStep() {
       d->set_interaction_points(static_cast<uint32_t>(result_.diagnostics.interaction_points));
       d->set_energy(result_.diagnostics.energy);
       d->set_iterations(static_cast<uint32_t>(result_.diagnostics.iterations));
+      d->set_guarded_vertices(static_cast<uint32_t>(result_.diagnostics.guarded_vertices));
       d->set_solve_time_us(static_cast<uint32_t>(solve_us));
       d->set_frames_dropped(pending_.dropped());
       ++frames_answered_;

@@ -146,6 +146,23 @@ absl::Status DecodeSession(const v1::SessionOpen& in, const CharacterRegistry& r
     }
     config->frame_time_s = 1.0 / in.frame_rate_hz();
   }
+  if (in.penetration_guard_rounds() > static_cast<uint32_t>(kMaxGuardRounds)) {
+    return SessionError(
+        "penetration_guard_rounds",
+        absl::StrCat(in.penetration_guard_rounds(), " is outside 0..", kMaxGuardRounds));
+  }
+  config->guard_rounds = static_cast<int>(in.penetration_guard_rounds());
+  switch (in.interaction_falloff()) {
+    case v1::CONTACT_FALLOFF:
+      config->paper_falloff = false;
+      break;
+    case v1::PAPER_FALLOFF:
+      config->paper_falloff = true;
+      break;
+    default:
+      return SessionError("interaction_falloff",
+                          absl::StrCat("unknown value ", in.interaction_falloff()));
+  }
 
   switch (in.overload_policy()) {
     case v1::LATEST_ONLY:

@@ -22,6 +22,7 @@ inline constexpr int kDefaultQueueCapacity = 64;
 inline constexpr int kMaxQueueCapacity = 1024;
 inline constexpr size_t kMaxLabelBytes = 128;
 inline constexpr size_t kMaxNameBytes = 256;
+inline constexpr int kMaxGuardRounds = 4;  // SessionOpen.penetration_guard_rounds
 
 absl::Status DecodeSession(const aura::v1::SessionOpen& in, const CharacterRegistry& registry,
                            SessionConfig* config, StreamPolicy* policy);

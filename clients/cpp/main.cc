@@ -37,6 +37,8 @@ struct Flags {
   int64_t cancel_after = -1;
   double deadline_s = 600;
   std::string label = "aura-client";
+  uint32_t guard_rounds = 0;
+  std::string falloff = "contact";
   bool json = false;
 };
 
@@ -134,6 +136,16 @@ int main(int argc, char** argv) {
                  "abandon the stream after sending this many frames (testing)");
   app.add_option("--deadline-s", flags.deadline_s, "deadline of the whole stream, seconds");
   app.add_option("--label", flags.label, "shown in the server's logs");
+  app.add_option("--guard-rounds", flags.guard_rounds,
+                 "penetration guard rounds per frame on the server (0 = off; each costs about a "
+                 "frame's solve in close contact)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 4));
+  app.add_option("--interaction-falloff", flags.falloff,
+                 "weight profile of interaction points (eq. 10): contact = (1 - S)^4, paper = "
+                 "1 - S^2")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"contact", "paper"}));
   app.add_flag("--json", flags.json, "print the figures as JSON on stdout");
   CLI11_PARSE(app, argc, argv);
 
@@ -160,6 +172,9 @@ int main(int argc, char** argv) {
   session.set_queue_capacity(flags.queue_capacity);
   session.set_label(flags.label);
   session.set_frame_rate_hz(1.0 / pair->frame_time_s);
+  session.set_penetration_guard_rounds(flags.guard_rounds);
+  session.set_interaction_falloff(flags.falloff == "paper" ? aura::v1::PAPER_FALLOFF
+                                                           : aura::v1::CONTACT_FALLOFF);
   std::array<aura::Skeleton, 2> source_skeletons;
   if (absl::Status s = DescribeSources(flags, *connection, *stub, *pair, targets[0].family,
                                        &session, &source_skeletons);
@@ -189,13 +204,15 @@ int main(int argc, char** argv) {
                static_cast<unsigned long long>(outcome.frames_dropped), outcome.seconds,
                latency.p50_ms, latency.p95_ms, latency.p99_ms, latency.max_ms, solve.p50_ms);
   if (flags.json) {
-    nlohmann::json j = {{"sent", outcome.sent},
-                        {"received", outcome.received},
-                        {"frames_dropped", outcome.frames_dropped},
-                        {"seconds", outcome.seconds},
-                        {"status", outcome.status.ok() ? "OK" : std::string(outcome.status.ToString())},
-                        {"latency", aura::client::ToJson(latency)},
-                        {"server_solve", aura::client::ToJson(solve)}};
+    nlohmann::json j = {
+        {"sent", outcome.sent},
+        {"received", outcome.received},
+        {"frames_dropped", outcome.frames_dropped},
+        {"guarded_vertices", outcome.guarded_vertices},
+        {"seconds", outcome.seconds},
+        {"status", outcome.status.ok() ? "OK" : std::string(outcome.status.ToString())},
+        {"latency", aura::client::ToJson(latency)},
+        {"server_solve", aura::client::ToJson(solve)}};
     std::printf("%s\n", j.dump(2).c_str());
   }
   if (!outcome.status.ok()) return Fail(outcome.status);

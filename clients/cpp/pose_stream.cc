@@ -74,6 +74,7 @@ StreamOutcome RunPoseStream(const Connection& connection, aura::v1::Retargeter::
     out.latency_us.push_back(static_cast<double>(NowUs() - response.capture_time_us()));
     out.solve_us.push_back(response.diagnostics().solve_time_us());
     out.frames_dropped = response.diagnostics().frames_dropped();
+    out.guarded_vertices += response.diagnostics().guarded_vertices();
     if (plan.keep_poses) {
       StreamAnswer answer;
       answer.frame_number = response.frame_number();

@@ -44,6 +44,7 @@ struct StreamOutcome {
   int64_t sent = 0;
   int64_t received = 0;
   uint64_t frames_dropped = 0;      // the last answer's diagnostics (server-side count)
+  uint64_t guarded_vertices = 0;    // summed over the answers' diagnostics
   std::vector<double> latency_us;   // one per answer: receive - send
   std::vector<double> solve_us;     // one per answer: the server's solve time
   std::vector<StreamAnswer> answers;  // keep_poses only

@@ -1,12 +1,12 @@
 // End to end through the real programs: aura-server on loopback with the suite's cast, driven
 // by aura-client, and compared with aura-retarget (the batch path) on the same input.
+#include <gtest/gtest.h>
 #include <signal.h>
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <thread>
-
-#include <gtest/gtest.h>
 
 #include "core/motion/bvh.h"
 #include "core/motion/canonical_clip.h"
@@ -65,6 +65,13 @@ class StreamE2eTest : public ::testing::Test {
   std::vector<std::string> scene_;
 };
 
+// The client's --json summary, printed after its progress lines.
+nlohmann::json ClientSummary(const std::string& log) {
+  const size_t start = log.find("\n{");
+  return start == std::string::npos ? nlohmann::json()
+                                    : nlohmann::json::parse(log.substr(start + 1));
+}
+
 TEST_F(StreamE2eTest, StreamedClipMatchesBatchRetarget) {
   const std::string dir = TestDir("streamed_matches_batch");
   const int batch = RunProgram({AURA_RETARGET_BIN, "--source", scene_[0], scene_[1], "--targets",
@@ -79,10 +86,14 @@ TEST_F(StreamE2eTest, StreamedClipMatchesBatchRetarget) {
   ServerProcess server(dir + "/server.log");
   ASSERT_NE(server.port(), 0) << ReadFile(dir + "/server.log");
   // QUEUE: lossless, so every frame is answered and the files line up frame for frame.
-  const int client = RunProgram(
-      ClientArgs(server, scene_, {"--policy", "queue", "--as-fast-as-possible", "--out", dir + "/stream"}),
-      dir + "/client.log", seconds(300));
+  const int client = RunProgram(ClientArgs(server, scene_,
+                                           {"--policy", "queue", "--as-fast-as-possible", "--out",
+                                            dir + "/stream", "--json"}),
+                                dir + "/client.log", seconds(300));
   ASSERT_EQ(client, 0) << ReadFile(dir + "/client.log");
+  const nlohmann::json summary = ClientSummary(ReadFile(dir + "/client.log"));
+  ASSERT_TRUE(summary.contains("guarded_vertices")) << ReadFile(dir + "/client.log");
+  EXPECT_EQ(summary["guarded_vertices"].get<int>(), 0);
 
   for (const char* target : {"tall", "short"}) {
     const Motion b = ReadMotion(dir + "/batch/" + target + ".bvh");
@@ -93,6 +104,25 @@ TEST_F(StreamE2eTest, StreamedClipMatchesBatchRetarget) {
     // The same engine on the same frames: only floating-point noise (BVH text round trip,
     // Euler angles) may differ.
     EXPECT_LT(MaxJointDistance(b, s), 1e-4) << target;
+  }
+
+  // A stream may ask for the penetration guard: the hug's bodies meet, so the guard finds
+  // vertices to solve out and the poses change. (Not compared with the guarded batch: which
+  // vertices count as inside is a threshold, so the text round trip's 1e-12 can flip one
+  // and the solves part by millimetres for a few frames.)
+  const int guarded = RunProgram(ClientArgs(server, scene_,
+                                            {"--policy", "queue", "--as-fast-as-possible", "--out",
+                                             dir + "/guarded", "--json", "--guard-rounds", "2"}),
+                                 dir + "/guarded.log", seconds(300));
+  ASSERT_EQ(guarded, 0) << ReadFile(dir + "/guarded.log");
+  const nlohmann::json guarded_summary = ClientSummary(ReadFile(dir + "/guarded.log"));
+  ASSERT_TRUE(guarded_summary.contains("guarded_vertices")) << ReadFile(dir + "/guarded.log");
+  EXPECT_GT(guarded_summary["guarded_vertices"].get<int>(), 0);
+  for (const char* target : {"tall", "short"}) {
+    const Motion plain = ReadMotion(dir + "/stream/" + target + ".bvh");
+    const Motion with_guard = ReadMotion(dir + "/guarded/" + target + ".bvh");
+    ASSERT_EQ(plain.poses.size(), with_guard.poses.size()) << target;
+    EXPECT_GT(MaxJointDistance(plain, with_guard), 1e-3) << target;
   }
 }
 

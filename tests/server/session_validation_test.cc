@@ -134,5 +134,23 @@ TEST(SessionValidation, FrameRate) {
   }
 }
 
+TEST(SessionValidation, PenetrationGuardAndFalloff) {
+  v1::SessionOpen s = SessionRequest().session();
+  SessionConfig c;
+  ASSERT_TRUE(Decode(s, &c).ok());
+  EXPECT_EQ(c.guard_rounds, 0);
+  EXPECT_FALSE(c.paper_falloff);
+  s.set_penetration_guard_rounds(2);
+  s.set_interaction_falloff(v1::PAPER_FALLOFF);
+  ASSERT_TRUE(Decode(s, &c).ok());
+  EXPECT_EQ(c.guard_rounds, 2);
+  EXPECT_TRUE(c.paper_falloff);
+  s.set_penetration_guard_rounds(5);
+  Expect(s, absl::StatusCode::kInvalidArgument, "session.penetration_guard_rounds: 5 is outside");
+  s.set_penetration_guard_rounds(1);
+  s.set_interaction_falloff(static_cast<v1::InteractionFalloff>(7));
+  Expect(s, absl::StatusCode::kInvalidArgument, "session.interaction_falloff: unknown value 7");
+}
+
 }  // namespace
 }  // namespace aura::server
