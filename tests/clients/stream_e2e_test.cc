@@ -65,11 +65,24 @@ class StreamE2eTest : public ::testing::Test {
   std::vector<std::string> scene_;
 };
 
-// The client's --json summary, printed after its progress lines.
-nlohmann::json ClientSummary(const std::string& log) {
+// Streams the clip losslessly (QUEUE: every frame answered, so the files line up frame for
+// frame) into dir/name/, with `extra` client flags; returns the client's --json summary, or
+// null after a failed assertion.
+nlohmann::json StreamLosslessly(const ServerProcess& server, const std::vector<std::string>& scene,
+                                const std::string& dir, const std::string& name,
+                                std::vector<std::string> extra = {}) {
+  std::vector<std::string> flags = {"--policy", "queue", "--as-fast-as-possible", "--out",
+                                    dir + "/" + name, "--json"};
+  flags.insert(flags.end(), extra.begin(), extra.end());
+  const std::string log_path = dir + "/" + name + ".log";
+  const int code = RunProgram(ClientArgs(server, scene, flags), log_path, seconds(300));
+  const std::string log = ReadFile(log_path);
+  EXPECT_EQ(code, 0) << log;
+  // The summary follows the client's progress lines.
   const size_t start = log.find("\n{");
-  return start == std::string::npos ? nlohmann::json()
-                                    : nlohmann::json::parse(log.substr(start + 1));
+  EXPECT_NE(start, std::string::npos) << log;
+  if (code != 0 || start == std::string::npos) return nlohmann::json();
+  return nlohmann::json::parse(log.substr(start + 1));
 }
 
 TEST_F(StreamE2eTest, StreamedClipMatchesBatchRetarget) {
@@ -85,14 +98,8 @@ TEST_F(StreamE2eTest, StreamedClipMatchesBatchRetarget) {
 
   ServerProcess server(dir + "/server.log");
   ASSERT_NE(server.port(), 0) << ReadFile(dir + "/server.log");
-  // QUEUE: lossless, so every frame is answered and the files line up frame for frame.
-  const int client = RunProgram(ClientArgs(server, scene_,
-                                           {"--policy", "queue", "--as-fast-as-possible", "--out",
-                                            dir + "/stream", "--json"}),
-                                dir + "/client.log", seconds(300));
-  ASSERT_EQ(client, 0) << ReadFile(dir + "/client.log");
-  const nlohmann::json summary = ClientSummary(ReadFile(dir + "/client.log"));
-  ASSERT_TRUE(summary.contains("guarded_vertices")) << ReadFile(dir + "/client.log");
+  const nlohmann::json summary = StreamLosslessly(server, scene_, dir, "stream");
+  ASSERT_TRUE(summary.contains("guarded_vertices"));
   EXPECT_EQ(summary["guarded_vertices"].get<int>(), 0);
 
   for (const char* target : {"tall", "short"}) {
@@ -110,14 +117,10 @@ TEST_F(StreamE2eTest, StreamedClipMatchesBatchRetarget) {
   // vertices to solve out and the poses change. (Not compared with the guarded batch: which
   // vertices count as inside is a threshold, so the text round trip's 1e-12 can flip one
   // and the solves part by millimetres for a few frames.)
-  const int guarded = RunProgram(ClientArgs(server, scene_,
-                                            {"--policy", "queue", "--as-fast-as-possible", "--out",
-                                             dir + "/guarded", "--json", "--guard-rounds", "2"}),
-                                 dir + "/guarded.log", seconds(300));
-  ASSERT_EQ(guarded, 0) << ReadFile(dir + "/guarded.log");
-  const nlohmann::json guarded_summary = ClientSummary(ReadFile(dir + "/guarded.log"));
-  ASSERT_TRUE(guarded_summary.contains("guarded_vertices")) << ReadFile(dir + "/guarded.log");
-  EXPECT_GT(guarded_summary["guarded_vertices"].get<int>(), 0);
+  const nlohmann::json guarded =
+      StreamLosslessly(server, scene_, dir, "guarded", {"--guard-rounds", "2"});
+  ASSERT_TRUE(guarded.contains("guarded_vertices"));
+  EXPECT_GT(guarded["guarded_vertices"].get<int>(), 0);
   for (const char* target : {"tall", "short"}) {
     const Motion plain = ReadMotion(dir + "/stream/" + target + ".bvh");
     const Motion with_guard = ReadMotion(dir + "/guarded/" + target + ".bvh");
