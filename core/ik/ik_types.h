@@ -67,9 +67,10 @@ struct CharacterTargets {
 // kContact weights, penetration guard on; in bounds: contact_preservation >= 0.9,
 // penetration at most 1 cm deeper than the source's, mean bone direction error <= 10
 // degrees): decimetres keep 7 runs in bounds (contact_preservation down to 0.69: a fist
-// stays 2 cm off a thinner partner's torso); 5 cm keeps 10; 3 cm all 12 (contact
-// 0.967-1.0, mean bone direction error at most 4.4 degrees); 1 cm 10 again, too stiff:
-// holding every contact, a hug sinks 6-7 cm into the partner.
+// stays 2 cm off a thinner partner's torso); 5 cm keeps 10; 3 cm 11-12 (contact 0.946-1.0,
+// mean bone direction error at most 4.4 degrees; the hug onto heavy + short sits at its
+// penetration bound, 2.88-3.13 cm against 2.90-2.93, as the authored clip varies); 1 cm 10,
+// too stiff: holding every contact, a hug sinks 6-7 cm into the partner.
 inline constexpr double kPositionEnergyUnitM = 0.03;
 inline constexpr double kPositionEnergyScale = 1.0 / (kPositionEnergyUnitM * kPositionEnergyUnitM);
 

@@ -43,7 +43,8 @@ struct SessionOptions {
   // Profile of eq. (10)'s weights (interaction_points.h). With the paper's, 9 of the 12
   // quality runs (ik_types.h) stay in bounds: a fist punching a taller, thinner partner than
   // the source's stays 1-2.6 cm off the torso (punch onto short + thin: contact_preservation
-  // 0.882), and a hug onto short + thin keeps 0.854 of its contacts. kContact keeps all 12.
+  // 0.882), and a hug onto short + thin keeps 0.854 of its contacts. kContact keeps 11-12
+  // (ik_types.h).
   InteractionFalloff interaction_falloff = InteractionFalloff::kContact;
   // Walk each skin vertex from its tet of the previous frame before the narrow phase proper
   // (narrow_phase.h): the same points at a fraction of the cost in close contact.
