@@ -105,6 +105,18 @@ TEST_P(QualityThresholdTest, AuraKeepsTheInteractionAndNaiveLosesIt) {
   EXPECT_GT(aura["solver"]["converged_fraction"].get<double>(), 0.9);
 }
 
+// A remedy for target penetration (`on` with it, `off` without, same run otherwise) leaves the
+// deepest point at least 2 mm shallower and keeps the contact.
+void ExpectShallowerWithContactKept(const nlohmann::json& on, const nlohmann::json& off,
+                                    const char* remedy) {
+  ASSERT_TRUE(on.contains("penetration_cm") && off.contains("penetration_cm"));
+  const double with = on["penetration_cm"]["max"].get<double>();
+  const double without = off["penetration_cm"]["max"].get<double>();
+  std::printf("  penetration max %.2f cm with %s, %.2f cm without\n", with, remedy, without);
+  EXPECT_LT(with, without - 0.2);
+  EXPECT_GE(on["contact_preservation"].get<double>(), 0.9);
+}
+
 // The penetration reweighting (session_options.h, off by default) on the shoulder rub onto
 // short + thin, whose short hand sinks into the thin shoulder as the contact ends: with it the
 // deepest point is shallower, and the contact stays.
@@ -114,12 +126,7 @@ TEST(PenetrationReweightTest, HoldsTheHandOutOfThePartnersShoulder) {
       Retarget(scene::SceneKind::kShoulderRub, targets, RetargetMethod::kAura, 8.0, ".bvh", 0);
   const nlohmann::json off =
       Retarget(scene::SceneKind::kShoulderRub, targets, RetargetMethod::kAura, 1.0, ".bvh", 0);
-  ASSERT_TRUE(on.contains("penetration_cm") && off.contains("penetration_cm"));
-  const double with = on["penetration_cm"]["max"].get<double>();
-  const double without = off["penetration_cm"]["max"].get<double>();
-  std::printf("  penetration max %.2f cm with the reweighting, %.2f cm without\n", with, without);
-  EXPECT_LT(with, without - 0.2);
-  EXPECT_GE(on["contact_preservation"].get<double>(), 0.9);
+  ExpectShallowerWithContactKept(on, off, "the reweighting");
 }
 
 // The penetration guard (penetration_guard.h, on in batch) on the shoulder rub onto tall +
@@ -132,12 +139,7 @@ TEST(PenetrationGuardTest, PushesTheHandOutOfThePartnersShoulder) {
       Retarget(scene::SceneKind::kShoulderRub, targets, RetargetMethod::kAura, reweight_off, ".bvh", 2);
   const nlohmann::json off =
       Retarget(scene::SceneKind::kShoulderRub, targets, RetargetMethod::kAura, reweight_off, ".bvh", 0);
-  ASSERT_TRUE(on.contains("penetration_cm") && off.contains("penetration_cm"));
-  const double with = on["penetration_cm"]["max"].get<double>();
-  const double without = off["penetration_cm"]["max"].get<double>();
-  std::printf("  penetration max %.2f cm with the guard, %.2f cm without\n", with, without);
-  EXPECT_LT(with, without - 0.2);
-  EXPECT_GE(on["contact_preservation"].get<double>(), 0.9);
+  ExpectShallowerWithContactKept(on, off, "the guard");
 }
 
 // A capture rig's joint positions of the handshake (what a Kinect v2 would record of the
