@@ -85,14 +85,15 @@ class TriangleTree {
   void Refit(const Vertices& V);
 
   const TriMesh& mesh() const { return mesh_; }
+  // Unit normal of face f at the current (refitted) vertices, zero if degenerate; outward for
+  // outward meshes.
+  Eigen::Vector3d FaceNormal(int f) const;
 
  private:
   // Returns the closest feature: 0-2 a vertex (corner index), 3-5 the edge starting at corner
   // (feature - 3), 6 the face interior.
   int Closest(const Eigen::Vector3d& p, double upper_bound, ClosestPointResult* out) const;
   Eigen::AlignedBox3d FaceBox(int f) const;
-  // Unit normal of face f (zero if degenerate), outward for outward meshes.
-  Eigen::Vector3d FaceNormal(int f) const;
   // Angle-weighted pseudo-normal of vertex v, not normalized: sum over its faces, in
   // increasing face order, of corner angle * unit face normal.
   Eigen::Vector3d VertexNormal(int v) const;

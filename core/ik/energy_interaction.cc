@@ -1,5 +1,7 @@
 #include "core/ik/energy_interaction.h"
 
+#include <cmath>
+
 namespace aura::ik {
 namespace {
 
@@ -20,6 +22,32 @@ void TetPoint(const IkCharacter& ch, int tet, const Eigen::Vector4d& bary, Blend
       out->Add(ch.aura_weights.joints(v, k), bary(m) * ch.aura_weights.weights(v, k), rest);
     }
   }
+}
+
+// A one-sided constraint (InteractionConstraint::normal): r = P (p_t - x) with P = n n^T
+// while x is below p_t along n, else nothing. Its Jacobian P (dp_t - dx) is not isotropic, so
+// it bypasses the moments and goes to NormalEquations::Add in full (general blocks).
+double AddOneSided(const EnergyContext& ctx, const PointInfluences& tet,
+                   const PointInfluences& skin, const InteractionConstraint& c, double w) {
+  const int self = c.character;
+  const int partner = 1 - self;
+  const Eigen::Vector3d p = tet.Position(*ctx.kin[partner]);
+  const Eigen::Vector3d x = skin.Position(*ctx.kin[self]);
+  const double below = c.normal.dot(x - p);
+  if (below >= 0) return 0;
+  const Eigen::Vector3d r = -below * c.normal;
+  if (ctx.with_jacobian()) {
+    ctx.point_jacobian->AppendPoint(tet, *ctx.kin[partner], ctx.cols(partner), 1.0, ctx.row);
+    ctx.point_jacobian->AppendPoint(skin, *ctx.kin[self], ctx.cols(self), -1.0, ctx.row);
+    const Eigen::Matrix3d projection = c.normal * c.normal.transpose();
+    SparseRow3& row = *ctx.row;
+    for (int k = 0; k < row.size; ++k) {
+      row.general[k] = projection * row.Dense(k);
+      row.kind[k] = SparseRow3::kGeneral;
+      row.rigid[k] = false;
+    }
+  }
+  return ctx.ne->Add(r, w, *ctx.row);
 }
 
 }  // namespace
@@ -70,6 +98,10 @@ double AddInteractionEnergy(const EnergyContext& ctx,
     const double w = lambda * kPositionEnergyScale * c.weight;
     Eigen::Vector3d r;
     ctx.row->Clear();
+    if (c.one_sided()) {
+      total += AddOneSided(ctx, points.tet(i), points.skin(i), c, w);
+      continue;
+    }
     if (ctx.with_jacobian()) {
       const Eigen::Vector3d p = ctx.point_jacobian->AppendPoint(
           points.tet(i), *ctx.kin[partner], ctx.cols(partner), 1.0, ctx.row, &chains[partner]);
@@ -108,6 +140,7 @@ bool ValidateConstraints(const IkCharacter& a, const IkCharacter& b,
         return false;
     }
     if (!(c.weight >= 0)) return false;
+    if (c.one_sided() && std::abs(c.normal.norm() - 1) > 1e-6) return false;
   }
   return true;
 }

@@ -7,6 +7,9 @@
 //   d r / d delta(partner) = + d p_t / d delta,  d r / d delta(c) = - d x / d delta
 // (point_jacobian.h), with up to 4 (skin) and 16 (tet: 4 vertices x 4) influences.
 //
+// A one-sided constraint (InteractionConstraint::normal, the penetration guard's) has the
+// residual n n^T (p_t - x) while x is below p_t along n, and none above it.
+//
 // The blended points depend on the constraints only, not on the pose, so a solve merges them
 // once (ConstraintPoints) and every linearisation and trial reads them. The H blocks between
 // the points' rigid chains are summed by moments (interaction_moments.h).

@@ -40,6 +40,12 @@ struct InteractionConstraint {
   int partner_tet = 0;
   Eigen::Vector4d barycentric = Eigen::Vector4d::Constant(0.25);  // sums to 1
   double weight = 1;  // w_i of eq. (10), computed by the caller, >= 0
+  // Zero: the paper's constraint, x_i held at p_t. A unit world vector n (the partner's outward
+  // skin normal at p_t): a one-sided constraint that only keeps x_i from going below p_t along
+  // n, residual min(0, n . (x_i - p_t)) n; above, it costs nothing (non-penetration: it can
+  // stay in place over several frames without holding the bodies together).
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  bool one_sided() const { return normal.x() != 0 || normal.y() != 0 || normal.z() != 0; }
 };
 
 // A world-position target for a joint (paper eq. 13: the foot joints when in contact).
@@ -66,11 +72,12 @@ struct CharacterTargets {
 // Measured on the four generated scenes retargeted to three target pairs (12 batch runs,
 // kContact weights, penetration guard on; in bounds: contact_preservation >= 0.9,
 // penetration at most 1 cm deeper than the source's, mean bone direction error <= 10
-// degrees): decimetres keep 7 runs in bounds (contact_preservation down to 0.69: a fist
+// degrees; measured with the guard's constraints held at their points, before they became
+// one-sided): decimetres keep 7 runs in bounds (contact_preservation down to 0.69: a fist
 // stays 2 cm off a thinner partner's torso); 5 cm keeps 10; 3 cm 11-12 (contact 0.946-1.0,
-// mean bone direction error at most 4.4 degrees; the hug onto heavy + short sits at its
-// penetration bound, 2.88-3.13 cm against 2.90-2.93, as the authored clip varies); 1 cm 10,
-// too stiff: holding every contact, a hug sinks 6-7 cm into the partner.
+// mean bone direction error at most 4.4 degrees; the hug onto heavy + short sat at its
+// penetration bound, 2.88-3.13 cm against 2.90-2.93, which the one-sided guard brings to
+// 1.81); 1 cm 10, too stiff: holding every contact, a hug sinks 6-7 cm into the partner.
 inline constexpr double kPositionEnergyUnitM = 0.03;
 inline constexpr double kPositionEnergyScale = 1.0 / (kPositionEnergyUnitM * kPositionEnergyUnitM);
 

@@ -123,9 +123,12 @@ int PenetrationGuard::Find(const std::array<SkinningTransforms, 2>& world_from_r
     const std::vector<SkinFaceTet>& face_tets = targets_[1 - i].collision->skin_face_tets;
     for (int v : inside_) {
       max_depth_m_ = std::max(max_depth_m_, depth[v]);
-      const AuraPoint p = AuraPointOnSkinFace(partner_aura, face_tets[closest[v].face],
-                                              closest[v].barycentric, options_.lift_m);
-      out->push_back(ik::InteractionConstraint{i, v, p.tet, p.barycentric, weight});
+      const int face = closest[v].face;
+      const AuraPoint p = AuraPointOnSkinFace(partner_aura, face_tets[face], closest[v].barycentric,
+                                              options_.lift_m);
+      // Zero for a collapsed face: that constraint is the two-sided one.
+      out->push_back(
+          ik::InteractionConstraint{i, v, p.tet, p.barycentric, weight, partner.FaceNormal(face)});
     }
     found += static_cast<int>(inside_.size());
   }

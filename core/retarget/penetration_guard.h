@@ -11,7 +11,11 @@
 // constraint to the closest point of the partner's skin lifted a little off it. That point is named
 // as an aura point (tet, barycentric; skin_face_tets.h), so in the next solve it moves with the
 // partner exactly as an interaction point does, and the solve pushes both bodies apart rather than
-// one through the other.
+// one through the other. The constraint is one-sided along the partner's face normal
+// (InteractionConstraint::normal): it only pushes the vertex out to that point's level and leaves
+// its slide along the skin to Es. Held at the point itself, the guard fought Es's tangential
+// pull, and in a pinch (a short forearm between a heavy partner's upper arm and torso) left
+// 3.1 cm; one-sided, 1.8 cm.
 //
 // Model/workspace: the trees are copies of the collision models' rest skin trees, refitted per
 // frame; every buffer is sized at construction, so Find allocates nothing.

@@ -44,7 +44,7 @@ struct SessionOptions {
   // quality runs (ik_types.h) stay in bounds: a fist punching a taller, thinner partner than
   // the source's stays 1-2.6 cm off the torso (punch onto short + thin: contact_preservation
   // 0.882), and a hug onto short + thin keeps 0.854 of its contacts. kContact keeps 11-12
-  // (ik_types.h).
+  // (ik_types.h), 12 with the one-sided guard (penetration_guard.h).
   InteractionFalloff interaction_falloff = InteractionFalloff::kContact;
   // Walk each skin vertex from its tet of the previous frame before the narrow phase proper
   // (narrow_phase.h): the same points at a fraction of the cost in close contact.

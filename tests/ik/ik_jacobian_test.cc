@@ -2,6 +2,7 @@
 // weighted residuals, through the increments of ik_variables.h (R <- R Exp(delta)).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <random>
 
@@ -104,6 +105,63 @@ TEST(IkJacobian, InteractionManyRandomConstraints) {
   EXPECT_LT(JacobianError(f, Only(&EnergyWeights::interaction), c), 1e-6);
 }
 
+// p_t - x of constraint c at the fixture's poses, from its recorded residual.
+Eigen::Vector3d TwoSidedResidual(Fixture& f, InteractionConstraint c) {
+  c.normal.setZero();
+  c.weight = 1;
+  IkOptions options;
+  options.weights = Only(&EnergyWeights::interaction);
+  TwoCharacterIk ik(f.a.View(), f.b.View(), options);
+  JacobianRecorder rec;
+  const std::array<InteractionConstraint, 1> one = {c};
+  ik.Evaluate(one, f.targets, f.poses, &f.previous, true, &rec);
+  return Eigen::Vector3d(rec.residuals[0], rec.residuals[1], rec.residuals[2]) /
+         std::sqrt(kPositionEnergyScale);
+}
+
+// Makes every `every`-th constraint one-sided, with a normal tilted from p_t - x: x then lies
+// below its point along the normal (the constraint is active) or, with below = false, above
+// it (inactive).
+void MakeOneSided(Fixture& f, std::vector<InteractionConstraint>* c, int every, bool below) {
+  for (size_t i = 0; i < c->size(); i += every) {
+    const Eigen::Vector3d r = TwoSidedResidual(f, (*c)[i]);
+    const Eigen::Vector3d tilt = r.unitOrthogonal() * 0.7 * r.norm();
+    (*c)[i].normal = ((below ? r : -r) + tilt).normalized();
+  }
+}
+
+TEST(IkJacobian, OneSidedInteractionBelowItsPoint) {
+  Fixture f;
+  std::mt19937 rng(11);
+  auto c = testing::RandomConstraints(f.a, f.b, 12, &rng);
+  MakeOneSided(f, &c, 1, true);
+  EXPECT_LT(JacobianError(f, Only(&EnergyWeights::interaction), c), 1e-6);
+}
+
+// Cost lambda w (n . (p_t - x))^2 below the point, nothing above it.
+TEST(IkJacobian, OneSidedInteractionCostsOnlyTheDepthBelowItsPoint) {
+  Fixture f;
+  std::mt19937 rng(12);
+  const auto random = testing::RandomConstraints(f.a, f.b, 2, &rng);
+  IkOptions options;
+  options.weights = Only(&EnergyWeights::interaction);
+  TwoCharacterIk ik(f.a.View(), f.b.View(), options);
+  for (const bool below : {true, false}) {
+    auto c = random;
+    MakeOneSided(f, &c, 1, below);
+    double expected = 0;
+    for (const InteractionConstraint& k : c) {
+      const double depth = k.normal.dot(TwoSidedResidual(f, k));
+      EXPECT_EQ(depth > 0, below);
+      if (below) expected += kPositionEnergyScale * k.weight * depth * depth;
+    }
+    JacobianRecorder rec;
+    const EnergyCosts e = ik.Evaluate(c, f.targets, f.poses, &f.previous, true, &rec);
+    EXPECT_NEAR(e.interaction, expected, 1e-12 * std::max(1.0, expected));
+    EXPECT_EQ(rec.residuals.size(), below ? 3 * c.size() : 0u);
+  }
+}
+
 TEST(IkJacobian, Direction) {
   Fixture f;
   EXPECT_LT(JacobianError(f, Only(&EnergyWeights::direction), {}), 1e-6);
@@ -155,11 +213,13 @@ TEST(IkJacobian, AllEnergiesWithFrozenJoints) {
 
 // The assembled normal equations (block-structured products, rigid-chain moments of Es,
 // world-to-local mapping in Finish) equal J^T J and J^T r of the dense recorded Jacobian.
+// one_sided_every > 0: every such constraint is one-sided and active (MakeOneSided).
 void ExpectNormalEquationsEqualDenseProducts(int num_constraints, const IkOptions& options,
-                                             unsigned seed) {
+                                             unsigned seed, int one_sided_every = 0) {
   Fixture f;
   std::mt19937 rng(seed);
-  const auto c = testing::RandomConstraints(f.a, f.b, num_constraints, &rng);
+  auto c = testing::RandomConstraints(f.a, f.b, num_constraints, &rng);
+  if (one_sided_every > 0) MakeOneSided(f, &c, one_sided_every, true);
   TwoCharacterIk ik(f.a.View(), f.b.View(), options);
   JacobianRecorder rec;
   const EnergyCosts e = ik.Evaluate(c, f.targets, f.poses, &f.previous, true, &rec);
@@ -187,6 +247,13 @@ TEST(IkJacobian, NormalEquationsEqualDenseProducts) {
   options.weights = EnergyWeights{3, 1, 0.3, 0.5, 0.1, 0.2};
   options.optimize_joint[1][kHead] = false;  // a hole in the layout
   ExpectNormalEquationsEqualDenseProducts(30, options, 8);
+}
+
+// One-sided constraints (general blocks, outside the moments) among two-sided ones.
+TEST(IkJacobian, NormalEquationsEqualDenseProductsWithOneSidedConstraints) {
+  IkOptions options;
+  options.weights = EnergyWeights{3, 1, 0.3, 0.5, 0.1, 0.2};
+  ExpectNormalEquationsEqualDenseProducts(30, options, 10, 3);
 }
 
 // Many constraints share rigid chains (the moments' buckets fill up), frozen fingers cut

@@ -109,10 +109,16 @@ TEST(PenetrationGuard, FindsTheVerticesInsideThePartnerAndPointsJustOutsideIt) {
       p += k.barycentric[j] *
            SkinVertex(aura.weights, transforms[partner], aura.V, aura.T(k.partner_tet, j));
     }
-    const double d = tree[partner]->SignedDistance(p);
+    ClosestPointResult closest;
+    const double d = tree[partner]->SignedDistance(p, TriangleTree::kNoBound, &closest);
     EXPECT_GT(d, 0.0);
     EXPECT_LT(d, 0.02);
     near_surface += d < 0.005;
+    // One-sided along the partner's outward normal there: the vertex is below its point.
+    ASSERT_TRUE(k.one_sided());
+    EXPECT_NEAR(k.normal.norm(), 1.0, 1e-9);
+    EXPECT_GT(k.normal.dot(tree[partner]->FaceNormal(closest.face)), 0.5);
+    EXPECT_LT(k.normal.dot(x - p), 0.0);
   }
   // Posing moves a point lifted 2 mm at rest by a little more or less (the tet's apex has aura
   // weights of its own), not by centimetres.
