@@ -38,6 +38,9 @@ struct ArapReport {
   double min_signed_volume_m3 = 0;
   double last_step_m = 0;  // max vertex move of the last iteration
   double seconds = 0;
+  // When the fit fails: the tets left at or below the volume bound or below 5% of their rest
+  // volume (rows of the template's T).
+  std::vector<int> bad_tets;
 };
 
 // Built once from the template aura (factorises the pinned stiffness matrix), then fits any

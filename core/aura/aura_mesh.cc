@@ -79,12 +79,33 @@ std::string ValidateAuraMesh(const AuraMesh& aura, const TriMesh& skin, double m
     expected[SortedFaceKey(o(f, 0), o(f, 1), o(f, 2))] = {o(f, 0), o(f, 1), o(f, 2)};
   }
   const Triangles boundary = BoundaryFaces(aura.T);
-  if (boundary.rows() != static_cast<int>(expected.size())) {
+  if (aura.pruned_tets > 0) {
+    // Pruned gaps: every skin or outer face that bounds the tets does so with its orientation,
+    // every outer face still does, and the cavities' faces are the rest.
+    int outer_found = 0;
+    for (int f = 0; f < boundary.rows(); ++f) {
+      const auto it = expected.find(SortedFaceKey(boundary(f, 0), boundary(f, 1), boundary(f, 2)));
+      if (it == expected.end()) continue;
+      const FaceKey& e = it->second;
+      const bool same = (boundary(f, 0) == e[0] && boundary(f, 1) == e[1]) ||
+                        (boundary(f, 0) == e[1] && boundary(f, 1) == e[2]) ||
+                        (boundary(f, 0) == e[2] && boundary(f, 1) == e[0]);
+      if (!same) {
+        err << "boundary face " << boundary.row(f) << " has the wrong orientation";
+        return err.str();
+      }
+      outer_found += std::min({boundary(f, 0), boundary(f, 1), boundary(f, 2)}) >= ns;
+    }
+    if (outer_found != aura.outer_faces.rows()) {
+      err << outer_found << " of " << aura.outer_faces.rows() << " outer faces bound the tets";
+      return err.str();
+    }
+  } else if (boundary.rows() != static_cast<int>(expected.size())) {
     err << "tet boundary has " << boundary.rows() << " faces, skin + outer surface "
         << expected.size() << " (Steiner points on a surface, or a surface not meshed)";
     return err.str();
   }
-  for (int f = 0; f < boundary.rows(); ++f) {
+  for (int f = 0; f < boundary.rows() && aura.pruned_tets == 0; ++f) {
     const auto it = expected.find(SortedFaceKey(boundary(f, 0), boundary(f, 1), boundary(f, 2)));
     if (it == expected.end()) {
       err << "boundary face " << boundary.row(f) << " is neither a skin nor an outer face";

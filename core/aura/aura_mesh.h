@@ -41,6 +41,11 @@ struct AuraMesh {
   std::vector<uint8_t> vertex_part;
   // #T body part of each tet: the majority part of its four vertices (body_parts.h).
   std::vector<uint8_t> tet_part;
+  // Tets a family build removed from the template where members' skins differ too much for one
+  // connectivity (narrow gaps: between toes, lips; aura_prune.h). Where it is above 0, the
+  // skin faces of those gaps bound no tet and the cavities' faces are boundary faces too.
+  // 0 for the built-in cast.
+  int pruned_tets = 0;
 
   int NumVertices() const { return static_cast<int>(V.rows()); }
   int NumTets() const { return static_cast<int>(T.rows()); }
@@ -71,7 +76,9 @@ Triangles BoundaryFaces(const Tetrahedra& T);
 // Checks the structural contract of an AuraMesh against the skin it was built on: skin rows
 // identical, inner boundary == skin triangles, outer faces == the rest of the boundary,
 // positive volumes above `min_volume_m3`, and per-vertex/per-tet array sizes (arrays that are
-// still empty are not checked). Returns "" or the first violation found.
+// still empty are not checked). A pruned aura (pruned_tets > 0) may leave skin faces out and
+// have cavity faces on its boundary; its skin and outer faces must keep their orientation and
+// every outer face must remain. Returns "" or the first violation found.
 std::string ValidateAuraMesh(const AuraMesh& aura, const TriMesh& skin, double min_volume_m3);
 
 }  // namespace aura

@@ -32,7 +32,8 @@ std::vector<SkinFaceTet> SkinFaceTets(const AuraMesh& aura, const TriMesh& skin)
       }
     }
   }
-  assert(std::all_of(out.begin(), out.end(), [](const SkinFaceTet& f) { return f.tet >= 0; }) &&
+  assert((aura.pruned_tets > 0 ||
+          std::all_of(out.begin(), out.end(), [](const SkinFaceTet& f) { return f.tet >= 0; })) &&
          "every skin face is the inner face of one aura tet");
   return out;
 }
@@ -41,6 +42,7 @@ AuraPoint AuraPointOnSkinFace(const AuraMesh& aura, const SkinFaceTet& face_tet,
                               const Eigen::Vector3d& face_barycentric, double lift_m) {
   AuraPoint out;
   out.tet = face_tet.tet;
+  if (out.tet < 0) return out;  // a face of a pruned gap
   const double d = aura.rest_signed_distance[aura.T(face_tet.tet, face_tet.apex)];
   const double s = d > 1e-6 ? std::clamp(lift_m / d, 0.0, 0.9) : 0.0;
   for (int c = 0; c < 3; ++c) out.barycentric[face_tet.corner[c]] = (1 - s) * face_barycentric[c];

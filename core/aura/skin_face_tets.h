@@ -23,7 +23,8 @@ struct SkinFaceTet {
 };
 
 // One entry per skin face (rows of skin.F). `aura` must be the aura of `skin` (or of any member
-// of its family: only T and num_skin_vertices are read). Asserts that every face is found.
+// of its family: only T, num_skin_vertices and pruned_tets are read). Asserts that every face
+// is found, unless the aura was pruned (aura_prune.h): a face of a pruned gap has tet -1.
 std::vector<SkinFaceTet> SkinFaceTets(const AuraMesh& aura, const TriMesh& skin);
 
 // A point of the aura: tet (row of aura.T) and barycentric coordinates in the order of its row.
@@ -34,7 +35,8 @@ struct AuraPoint {
 
 // The point with barycentric coordinates `face_barycentric` on the skin face of `face_tet`,
 // lifted lift_m off the skin: weight lift_m / d on the tet's apex (d the apex's rest distance
-// from the skin, aura.rest_signed_distance), at most 0.9; lift_m = 0 lies on the skin.
+// from the skin, aura.rest_signed_distance), at most 0.9; lift_m = 0 lies on the skin. Tet -1
+// for a face that bounds no tet (a pruned gap).
 AuraPoint AuraPointOnSkinFace(const AuraMesh& aura, const SkinFaceTet& face_tet,
                               const Eigen::Vector3d& face_barycentric, double lift_m);
 

@@ -4,6 +4,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "core/aura/aura_prune.h"
 #include "core/aura/aura_weights.h"
 #include "core/aura/body_parts.h"
 #include "core/aura/pose_sampler.h"
@@ -95,8 +96,32 @@ std::shared_ptr<const FamilyTemplate> FamilyTemplateFromModel(const CharacterMod
   return out;
 }
 
+absl::StatusOr<std::shared_ptr<const FamilyTemplate>> WithoutTemplateTets(
+    const FamilyTemplate& family, const std::vector<int>& tets) {
+  const auto start = std::chrono::steady_clock::now();
+  auto out = std::make_shared<FamilyTemplate>();
+  out->family = family.family;
+  out->min_tet_volume_m3 = family.min_tet_volume_m3;
+  out->model.body = family.model.body;
+  out->model.family = family.model.family;
+  out->model.aura_offset_m = family.model.aura_offset_m;
+  out->model.aura = WithoutTets(family.model.aura, tets);
+  CharacterBuildTimes times;
+  try {
+    CompleteAura(&out->model, nullptr, nullptr, &times);
+    out->fitter = std::make_shared<const ArapFitter>(out->model.aura);
+  } catch (const std::exception& e) {
+    return absl::InternalError(
+        absl::StrCat("pruned template aura of ", out->model.body.name, ": ", e.what()));
+  }
+  out->build_seconds = family.build_seconds + SecondsSince(start);
+  out->model.build_seconds = out->build_seconds;
+  return std::shared_ptr<const FamilyTemplate>(std::move(out));
+}
+
 absl::StatusOr<CharacterModel> BuildCharacterModel(const FamilyTemplate& family, Body body,
-                                                   CharacterBuildTimes* times_out) {
+                                                   CharacterBuildTimes* times_out,
+                                                   std::vector<int>* bad_tets) {
   const auto start = std::chrono::steady_clock::now();
   const CharacterModel& tmpl = family.model;
   if (body.skin.V.rows() != tmpl.body.skin.V.rows() || body.skin.F != tmpl.body.skin.F) {
@@ -112,6 +137,7 @@ absl::StatusOr<CharacterModel> BuildCharacterModel(const FamilyTemplate& family,
   m.aura.T = tmpl.aura.T;
   m.aura.num_skin_vertices = tmpl.aura.num_skin_vertices;
   m.aura.outer_faces = tmpl.aura.outer_faces;
+  m.aura.pruned_tets = tmpl.aura.pruned_tets;
   // Eq. (10) normalises by distances measured on the template, so that the same
   // (tet, barycentric) point has the same weight in every character.
   m.aura.rest_signed_distance = tmpl.aura.rest_signed_distance;
@@ -123,6 +149,7 @@ absl::StatusOr<CharacterModel> BuildCharacterModel(const FamilyTemplate& family,
   arap.min_tet_volume_m3 = family.min_tet_volume_m3;
   if (std::string err = family.fitter->Fit(m.body.skin.V, arap, &m.aura.V, &report);
       !err.empty()) {
+    if (bad_tets) *bad_tets = std::move(report.bad_tets);
     return absl::InternalError(absl::StrCat(m.body.name, ": aura fit failed: ", err));
   }
   times.aura_fit_s = SecondsSince(fit_start);

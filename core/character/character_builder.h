@@ -45,8 +45,16 @@ absl::StatusOr<std::shared_ptr<const FamilyTemplate>> BuildFamilyTemplate(
 std::shared_ptr<const FamilyTemplate> FamilyTemplateFromModel(const CharacterModel& template_model);
 
 // Builds one member: `body` must share the template's skin topology (same vertex count and
-// triangles) and skeleton; errors say what differs.
+// triangles) and skeleton; errors say what differs. When the aura fit fails, *bad_tets (if
+// given) receives the template tets it could not keep (ArapReport::bad_tets).
 absl::StatusOr<CharacterModel> BuildCharacterModel(const FamilyTemplate& family, Body body,
-                                                   CharacterBuildTimes* times = nullptr);
+                                                   CharacterBuildTimes* times = nullptr,
+                                                   std::vector<int>* bad_tets = nullptr);
+
+// The family with `tets` (rows of the template aura's T) removed from its template aura
+// (aura_prune.h): the template character's weights, parts and cylinders are computed again on
+// the pruned mesh, and the ARAP factorisation redone.
+absl::StatusOr<std::shared_ptr<const FamilyTemplate>> WithoutTemplateTets(
+    const FamilyTemplate& family, const std::vector<int>& tets);
 
 }  // namespace aura

@@ -123,6 +123,7 @@ aura::v1::CharacterAsset ToAssetProto(const CharacterModel& m) {
   au->set_vertex_part(std::string(m.aura.vertex_part.begin(), m.aura.vertex_part.end()));
   au->set_tet_part(std::string(m.aura.tet_part.begin(), m.aura.tet_part.end()));
   au->set_offset_distance_m(m.aura_offset_m);
+  au->set_pruned_tetrahedra(static_cast<uint32_t>(m.aura.pruned_tets));
 
   for (int p = 0; p < kNumBodyParts; ++p) {
     auto* part = a.add_parts();
@@ -192,6 +193,7 @@ absl::StatusOr<CharacterModel> FromAssetProto(const aura::v1::CharacterAsset& a)
   m.aura.vertex_part.assign(au.vertex_part().begin(), au.vertex_part().end());
   m.aura.tet_part.assign(au.tet_part().begin(), au.tet_part().end());
   m.aura_offset_m = au.offset_distance_m();
+  m.aura.pruned_tets = static_cast<int>(au.pruned_tetrahedra());
 
   if (a.parts_size() != kNumBodyParts) {
     return absl::InvalidArgumentError(

@@ -14,6 +14,7 @@ CharacterSummary Summarize(const CharacterModel& m) {
   s.skin_triangles = static_cast<int>(m.body.skin.F.rows());
   s.aura_vertices = m.aura.NumVertices();
   s.aura_tetrahedra = m.aura.NumTets();
+  s.aura_pruned_tetrahedra = m.aura.pruned_tets;
   s.min_signed_tet_volume_m3 = MeasureTetMesh(m.aura.V, m.aura.T).min_signed_volume_m3;
   const bool skin_closed = AnalyzeTopology(m.body.skin).closed_manifold();
   const bool outer_closed = AnalyzeTopology(TriMesh{m.aura.V, m.aura.outer_faces}).closed_manifold();
@@ -32,6 +33,7 @@ nlohmann::json ToJson(const CharacterSummary& s) {
       {"skin_triangles", s.skin_triangles},
       {"aura_vertices", s.aura_vertices},
       {"aura_tetrahedra", s.aura_tetrahedra},
+      {"aura_pruned_tetrahedra", s.aura_pruned_tetrahedra},
       {"min_signed_tet_volume_m3", s.min_signed_tet_volume_m3},
       {"watertight", s.watertight},
       {"build_seconds", s.build_seconds},

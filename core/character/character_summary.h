@@ -16,9 +16,11 @@ struct CharacterSummary {
   int skin_triangles = 0;
   int aura_vertices = 0;
   int aura_tetrahedra = 0;
+  int aura_pruned_tetrahedra = 0;  // removed from narrow skin gaps (aura_prune.h)
   double min_signed_tet_volume_m3 = 0;
   // The skin is a closed 2-manifold and the aura's boundary is exactly skin + a closed outer
-  // surface, both consistently oriented.
+  // surface, both consistently oriented (for a pruned aura: its skin and outer faces, plus the
+  // faces of the pruned gaps; ValidateAuraMesh).
   bool watertight = false;
   double build_seconds = 0;
 };

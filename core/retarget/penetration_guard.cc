@@ -121,16 +121,18 @@ int PenetrationGuard::Find(const std::array<SkinningTransforms, 2>& world_from_r
     }
     const AuraMesh& partner_aura = targets_[1 - i].model->aura;
     const std::vector<SkinFaceTet>& face_tets = targets_[1 - i].collision->skin_face_tets;
+    const int before = static_cast<int>(out->size());
     for (int v : inside_) {
       max_depth_m_ = std::max(max_depth_m_, depth[v]);
       const int face = closest[v].face;
+      if (face_tets[face].tet < 0) continue;  // a pruned gap: no aura point to name
       const AuraPoint p = AuraPointOnSkinFace(partner_aura, face_tets[face], closest[v].barycentric,
                                               options_.lift_m);
       // Zero for a collapsed face: that constraint is the two-sided one.
       out->push_back(
           ik::InteractionConstraint{i, v, p.tet, p.barycentric, weight, partner.FaceNormal(face)});
     }
-    found += static_cast<int>(inside_.size());
+    found += static_cast<int>(out->size()) - before;
   }
   return found;
 }

@@ -54,6 +54,7 @@ void MapPatch(const HandPatch& patch, const PartnerSurface& surface, int actor,
     const V3 q =
         site.rest_point + patch.offsets[k].x() * frame.col(0) + patch.offsets[k].y() * frame.col(1);
     const SurfacePoint p = k == 0 ? site : surface.Project(q, lift_m);
+    if (p.tet < 0) continue;  // a pruned gap of the partner's aura (aura_prune.h)
     ik::InteractionConstraint c;
     c.character = actor;
     c.skin_vertex = patch.vertices[k];

@@ -88,6 +88,7 @@ void Repulsion(const ContactChecker& checker, const ScenePlan& plan, const Autho
         continue;
       const SurfacePoint s =
           plan.surfaces[1 - actor]->OnFace(p.partner_face, p.face_barycentric, 0.002);
+      if (s.tet < 0) continue;  // a pruned gap
       next.push_back({actor, p.vertex, s.tet, s.barycentric, o.repulsion_weight});
     }
   }

@@ -4,6 +4,7 @@
 
 #include <chrono>
 
+#include "core/geometry/tetrahedron.h"
 #include "tests/aura/test_shapes.h"
 
 namespace aura {
@@ -91,8 +92,23 @@ TEST_F(ArapFitTest, CollapsedSkinIsReportedNotReturned) {
   opt.max_repair_rounds = 1;
   opt.max_iterations = 10;
   Vertices out;
-  const std::string err = ArapFitter(*shell_).Fit(flat, opt, &out);
+  ArapReport report;
+  const std::string err = ArapFitter(*shell_).Fit(flat, opt, &out, &report);
   EXPECT_NE(err.find("volume bound"), std::string::npos) << err;
+  // The report names exactly the tets that are too small: below the bound, or below
+  // 5% of their rest volume.
+  std::vector<char> listed(shell_->NumTets(), 0);
+  for (int t : report.bad_tets) listed[t] = 1;
+  ASSERT_FALSE(report.bad_tets.empty());
+  for (int t = 0; t < shell_->NumTets(); ++t) {
+    const auto volume = [&](const Vertices& V) {
+      return SignedVolume(V.row(shell_->T(t, 0)), V.row(shell_->T(t, 1)), V.row(shell_->T(t, 2)),
+                          V.row(shell_->T(t, 3)));
+    };
+    const bool small =
+        volume(out) < opt.min_tet_volume_m3 || volume(out) < 0.05 * volume(shell_->V);
+    ASSERT_EQ(listed[t] != 0, small) << "tet " << t;
+  }
 }
 
 }  // namespace

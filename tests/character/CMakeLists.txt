@@ -1,1 +1,2 @@
-aura_test(character_test SOURCES character_codec_test.cc DEPS aura_character)
+aura_test(character_test SOURCES character_codec_test.cc family_fit_test.cc
+  DEPS aura_character aura_io)

@@ -36,6 +36,7 @@ CharacterModel TinyModel() {
   m.aura.weights.joints.col(1).setConstant(3);
   m.aura.vertex_part = {0, 1, 2, 3, 4};
   m.aura.tet_part = {5, 6};
+  m.aura.pruned_tets = 3;
   m.aura_offset_m = 0.12;
   for (int p = 0; p < kNumBodyParts; ++p) {
     m.cylinders.inner[p].joint = p;
@@ -71,6 +72,7 @@ TEST(CharacterCodec, RoundTripsEveryField) {
   EXPECT_EQ(r.aura.weights.weights, m.aura.weights.weights);
   EXPECT_EQ(r.aura.vertex_part, m.aura.vertex_part);
   EXPECT_EQ(r.aura.tet_part, m.aura.tet_part);
+  EXPECT_EQ(r.aura.pruned_tets, 3);
   EXPECT_EQ(r.aura_offset_m, 0.12);
   EXPECT_EQ(r.cylinders.inner[5].joint, 5);
   EXPECT_EQ(r.cylinders.inner[5].radius_m, 5.1);

@@ -5,13 +5,14 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
-
 #include <nlohmann/json.hpp>
 
+#include "absl/strings/str_format.h"
 #include "core/character/cast_builder.h"
 #include "core/character/character_codec.h"
 #include "core/character/character_export.h"
 #include "core/character/character_summary.h"
+#include "core/character/family_fit.h"
 #include "core/io/family.h"
 
 namespace aura::tools {
@@ -113,9 +114,20 @@ int RunFamily(const FamilyArgs& args) {
       BuildFamilyTemplate(family_name, std::move(template_body), aura_options, progress.Fn());
   if (!family.ok()) return Fail(family.status());
   built.family = *family;
-  auto members = BuildFamilyMembers(*built.family, std::move(bodies), progress.Fn());
-  if (!members.ok()) return Fail(members.status());
-  built.members = *std::move(members);
+  // Members whose skins arrange a narrow gap differently from the template's (the MakeHuman
+  // woman's toes against the man's) leave tets there that no fit keeps: those are removed
+  // from the template, and so from every member (family_fit.h).
+  GapPruningReport pruning;
+  auto fitted = BuildFamilyPruningGaps(*family, std::move(bodies), GapPruningOptions{},
+                                       progress.Fn(), &pruning);
+  if (!fitted.ok()) return Fail(fitted.status());
+  if (pruning.pruned_tets > 0) {
+    progress(
+        absl::StrFormat("removed %d tets from narrow skin gaps in %d rounds; every member "
+                        "fitted",
+                        pruning.pruned_tets, pruning.rounds));
+  }
+  built = *std::move(fitted);
   return SaveAndReport(built, args.out_dir, args.json, args.summary_path, progress);
 }
 
@@ -138,12 +150,14 @@ int RunInspect(const std::string& asset, bool json) {
     std::cout << ToJson(s).dump(2) << std::endl;
     return 0;
   }
-  std::printf("%s (%s family)\n  height %.3f m, mass %.1f kg\n  skin: %d vertices, %d triangles\n"
-              "  aura: %d vertices, %d tetrahedra, min signed volume %.3g m^3, %s\n"
-              "  built in %.2f s\n",
-              s.name.c_str(), s.family.c_str(), s.height_m, s.mass_kg, s.skin_vertices,
-              s.skin_triangles, s.aura_vertices, s.aura_tetrahedra, s.min_signed_tet_volume_m3,
-              s.watertight ? "watertight" : "NOT watertight", s.build_seconds);
+  std::printf(
+      "%s (%s family)\n  height %.3f m, mass %.1f kg\n  skin: %d vertices, %d triangles\n"
+      "  aura: %d vertices, %d tetrahedra (%d pruned from narrow gaps), min signed volume "
+      "%.3g m^3, %s\n"
+      "  built in %.2f s\n",
+      s.name.c_str(), s.family.c_str(), s.height_m, s.mass_kg, s.skin_vertices, s.skin_triangles,
+      s.aura_vertices, s.aura_tetrahedra, s.aura_pruned_tetrahedra, s.min_signed_tet_volume_m3,
+      s.watertight ? "watertight" : "NOT watertight", s.build_seconds);
   return 0;
 }
 

@@ -1,0 +1,55 @@
+#include "core/aura/aura_prune.h"
+
+namespace aura {
+
+AuraMesh WithoutTets(const AuraMesh& aura, const std::vector<int>& tets) {
+  std::vector<char> drop(aura.T.rows(), 0);
+  for (int t : tets) drop[t] = 1;
+  int kept_tets = 0;
+  for (char d : drop) kept_tets += !d;
+  // Skin rows always stay; a free vertex stays if a kept tet uses it.
+  const int nv = aura.NumVertices(), ns = aura.num_skin_vertices;
+  std::vector<char> used(nv, 0);
+  for (int v = 0; v < ns; ++v) used[v] = 1;
+  for (int t = 0; t < aura.T.rows(); ++t) {
+    if (drop[t]) continue;
+    for (int k = 0; k < 4; ++k) used[aura.T(t, k)] = 1;
+  }
+  std::vector<int> new_index(nv, -1);
+  int kept_vertices = 0;
+  for (int v = 0; v < nv; ++v) {
+    if (used[v]) new_index[v] = kept_vertices++;
+  }
+
+  AuraMesh out;
+  out.num_skin_vertices = ns;
+  out.pruned_tets = aura.pruned_tets + (static_cast<int>(aura.T.rows()) - kept_tets);
+  out.V.resize(kept_vertices, 3);
+  const bool has_distance = aura.rest_signed_distance.size() == nv;
+  if (has_distance) out.rest_signed_distance.resize(kept_vertices);
+  for (int v = 0; v < nv; ++v) {
+    if (new_index[v] < 0) continue;
+    out.V.row(new_index[v]) = aura.V.row(v);
+    if (has_distance) out.rest_signed_distance[new_index[v]] = aura.rest_signed_distance[v];
+  }
+  out.T.resize(kept_tets, 4);
+  for (int t = 0, row = 0; t < aura.T.rows(); ++t) {
+    if (drop[t]) continue;
+    for (int k = 0; k < 4; ++k) out.T(row, k) = new_index[aura.T(t, k)];
+    ++row;
+  }
+  std::vector<int> outer;
+  for (int f = 0; f < aura.outer_faces.rows(); ++f) {
+    const bool kept = new_index[aura.outer_faces(f, 0)] >= 0 &&
+                      new_index[aura.outer_faces(f, 1)] >= 0 &&
+                      new_index[aura.outer_faces(f, 2)] >= 0;
+    if (kept) outer.push_back(f);
+  }
+  out.outer_faces.resize(static_cast<Eigen::Index>(outer.size()), 3);
+  for (size_t i = 0; i < outer.size(); ++i) {
+    for (int k = 0; k < 3; ++k) out.outer_faces(i, k) = new_index[aura.outer_faces(outer[i], k)];
+  }
+  return out;
+}
+
+}  // namespace aura

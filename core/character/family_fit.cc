@@ -1,0 +1,108 @@
+#include "core/character/family_fit.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+
+namespace aura {
+
+absl::StatusOr<BuiltFamily> BuildFamilyPruningGaps(std::shared_ptr<const FamilyTemplate> family,
+                                                   std::vector<Body> members,
+                                                   const GapPruningOptions& options,
+                                                   const ProgressFn& progress,
+                                                   GapPruningReport* report_out) {
+  GapPruningReport report;
+  report.region.setEmpty();
+  const int original_tets = family->model.aura.NumTets() + family->model.aura.pruned_tets;
+  const size_t n = members.size();
+  for (int round = 0;; ++round) {
+    std::vector<CharacterModel> models(n);
+    std::vector<absl::Status> errors(n);
+    std::vector<std::vector<int>> bad(n);
+    std::vector<CharacterBuildTimes> times(n);
+    tbb::parallel_for(size_t{0}, n, [&](size_t i) {
+      absl::StatusOr<CharacterModel> m =
+          BuildCharacterModel(*family, members[i], &times[i], &bad[i]);
+      if (m.ok()) {
+        models[i] = *std::move(m);
+      } else {
+        errors[i] = m.status();
+      }
+    });
+    std::vector<int> prune;
+    const absl::Status* first_error = nullptr;
+    for (size_t i = 0; i < n; ++i) {
+      if (errors[i].ok()) continue;
+      if (!first_error) first_error = &errors[i];
+      if (bad[i].empty()) return errors[i];  // not a fit that left bad tets
+      prune.insert(prune.end(), bad[i].begin(), bad[i].end());
+    }
+    if (!first_error) {
+      for (size_t i = 0; i < n && progress; ++i) {
+        progress(
+            absl::StrFormat("[%d/%d] %s: aura fit %.2f s, weights %.2f s, parts %.2f s, "
+                            "total %.2f s",
+                            i + 1, n, members[i].name, times[i].aura_fit_s, times[i].weights_s,
+                            times[i].parts_s, times[i].total_s));
+      }
+      if (report_out) *report_out = report;
+      return BuiltFamily{std::move(family), std::move(models)};
+    }
+    std::sort(prune.begin(), prune.end());
+    prune.erase(std::unique(prune.begin(), prune.end()), prune.end());
+    // Only narrow gaps may go, only so much, only so often: otherwise the members are too far
+    // from the template, and the fit's error says where.
+    const AuraMesh& aura = family->model.aura;
+    const auto refuse = [&](const std::string& why) {
+      if (progress) progress("not pruning: " + why);
+      return *first_error;
+    };
+    double farthest_m = 0;
+    int far_tets = 0;
+    for (int t : prune) {
+      double nearest_m = aura.rest_signed_distance[aura.T(t, 0)];
+      for (int k = 1; k < 4; ++k) {
+        nearest_m = std::min(nearest_m, aura.rest_signed_distance[aura.T(t, k)]);
+      }
+      farthest_m = std::max(farthest_m, nearest_m);
+      far_tets += nearest_m > options.max_skin_distance_m;
+    }
+    if (far_tets > 0) {
+      return refuse(absl::StrFormat(
+          "%d of the %d bad tets have no vertex within %.1f mm of the skin (one is %.1f mm away)",
+          far_tets, prune.size(), 1e3 * options.max_skin_distance_m, 1e3 * farthest_m));
+    }
+    if (round == options.max_rounds) {
+      return refuse(absl::StrCat("still bad tets after ", round, " rounds"));
+    }
+    if (report.pruned_tets + static_cast<int>(prune.size()) >
+        options.max_pruned_fraction * original_tets) {
+      return refuse(absl::StrFormat("%d bad tets, over %.1f%% of the template's",
+                                    report.pruned_tets + static_cast<int>(prune.size()),
+                                    100 * options.max_pruned_fraction));
+    }
+    for (int t : prune) {
+      for (int k = 0; k < 4; ++k) report.region.extend(aura.V.row(aura.T(t, k)).transpose());
+    }
+    report.pruned_tets += static_cast<int>(prune.size());
+    report.rounds = round + 1;
+    if (progress) {
+      progress(absl::StrFormat(
+          "pruning round %d: %d tets in narrow skin gaps no single connectivity fits to every "
+          "member (%d in all, %.2f%% of the template's), within x [%.3f, %.3f] y [%.3f, %.3f] "
+          "z [%.3f, %.3f] m; fitting again",
+          round + 1, prune.size(), report.pruned_tets, 100.0 * report.pruned_tets / original_tets,
+          report.region.min().x(), report.region.max().x(), report.region.min().y(),
+          report.region.max().y(), report.region.min().z(), report.region.max().z()));
+    }
+    absl::StatusOr<std::shared_ptr<const FamilyTemplate>> pruned =
+        WithoutTemplateTets(*family, prune);
+    if (!pruned.ok()) return pruned.status();
+    family = *std::move(pruned);
+  }
+}
+
+}  // namespace aura
