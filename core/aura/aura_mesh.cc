@@ -78,36 +78,20 @@ std::string ValidateAuraMesh(const AuraMesh& aura, const TriMesh& skin, double m
     if (std::min({o(f, 0), o(f, 1), o(f, 2)}) < ns) return "an outer face uses a skin vertex";
     expected[SortedFaceKey(o(f, 0), o(f, 1), o(f, 2))] = {o(f, 0), o(f, 1), o(f, 2)};
   }
+  // A pruned aura (pruned_tets > 0) may leave skin faces out and has the faces of its pruned
+  // cavities besides; every outer face must still bound it.
+  const bool pruned = aura.pruned_tets > 0;
   const Triangles boundary = BoundaryFaces(aura.T);
-  if (aura.pruned_tets > 0) {
-    // Pruned gaps: every skin or outer face that bounds the tets does so with its orientation,
-    // every outer face still does, and the cavities' faces are the rest.
-    int outer_found = 0;
-    for (int f = 0; f < boundary.rows(); ++f) {
-      const auto it = expected.find(SortedFaceKey(boundary(f, 0), boundary(f, 1), boundary(f, 2)));
-      if (it == expected.end()) continue;
-      const FaceKey& e = it->second;
-      const bool same = (boundary(f, 0) == e[0] && boundary(f, 1) == e[1]) ||
-                        (boundary(f, 0) == e[1] && boundary(f, 1) == e[2]) ||
-                        (boundary(f, 0) == e[2] && boundary(f, 1) == e[0]);
-      if (!same) {
-        err << "boundary face " << boundary.row(f) << " has the wrong orientation";
-        return err.str();
-      }
-      outer_found += std::min({boundary(f, 0), boundary(f, 1), boundary(f, 2)}) >= ns;
-    }
-    if (outer_found != aura.outer_faces.rows()) {
-      err << outer_found << " of " << aura.outer_faces.rows() << " outer faces bound the tets";
-      return err.str();
-    }
-  } else if (boundary.rows() != static_cast<int>(expected.size())) {
+  if (!pruned && boundary.rows() != static_cast<int>(expected.size())) {
     err << "tet boundary has " << boundary.rows() << " faces, skin + outer surface "
         << expected.size() << " (Steiner points on a surface, or a surface not meshed)";
     return err.str();
   }
-  for (int f = 0; f < boundary.rows() && aura.pruned_tets == 0; ++f) {
+  int outer_found = 0;
+  for (int f = 0; f < boundary.rows(); ++f) {
     const auto it = expected.find(SortedFaceKey(boundary(f, 0), boundary(f, 1), boundary(f, 2)));
     if (it == expected.end()) {
+      if (pruned) continue;
       err << "boundary face " << boundary.row(f) << " is neither a skin nor an outer face";
       return err.str();
     }
@@ -120,6 +104,11 @@ std::string ValidateAuraMesh(const AuraMesh& aura, const TriMesh& skin, double m
       err << "boundary face " << boundary.row(f) << " has the wrong orientation";
       return err.str();
     }
+    outer_found += std::min({boundary(f, 0), boundary(f, 1), boundary(f, 2)}) >= ns;
+  }
+  if (outer_found != aura.outer_faces.rows()) {
+    err << outer_found << " of " << aura.outer_faces.rows() << " outer faces bound the tets";
+    return err.str();
   }
   const size_t nv = aura.V.rows(), nt = aura.T.rows();
   if (aura.rest_signed_distance.size() != 0 && aura.rest_signed_distance.size() != aura.V.rows())
