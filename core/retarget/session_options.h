@@ -67,11 +67,11 @@ struct SessionOptions {
   // Re-solves per frame at most (each reweights what is still inside).
   int penetration_rounds = 1;
   // Target skin vertices the solve left inside the other target (penetration_guard.h): each
-  // gets a constraint to the closest point of the partner's skin, and the frame is solved
-  // again, warm-started, at most this many times. Aura method only. Off (0) by default for
-  // streaming: in a close hug each round costs about as much as the rest of the frame (the
-  // inside test of a few thousand skin vertices, then a second solve); the batch program
-  // runs two (BatchSessionOptions).
+  // gets a one-sided constraint out to the closest point of the partner's skin, and the frame
+  // is solved again, warm-started, at most this many times. Aura method only. Off (0) by
+  // default for streaming: in a close hug each round costs about as much as the rest of the
+  // frame (the inside test of a few thousand skin vertices, then a second solve); the batch
+  // program runs two (BatchSessionOptions).
   int guard_rounds = 0;
   // Those constraints' weight: this times the frame's mean Es constraint weight.
   double guard_weight = 4.0;

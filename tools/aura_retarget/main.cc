@@ -71,8 +71,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 10));
   app.add_option("--guard-rounds", request.session.guard_rounds,
                  "penetration guard: after the solve, target skin vertices inside the other target "
-                 "get a constraint to the partner's surface and the frame is solved again, at "
-                 "most this many times (0 = off)")
+                 "get a one-sided constraint out to the partner's surface and the frame is "
+                 "solved again, at most this many times (0 = off)")
       ->capture_default_str()
       ->check(CLI::Range(0, 10));
   app.add_option("--guard-weight", request.session.guard_weight,
