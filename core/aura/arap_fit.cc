@@ -248,9 +248,10 @@ std::string ArapFitter::Fit(const Vertices& skin, const ArapOptions& options, Ve
     untangle();
   }
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (rep.min_signed_volume_m3 <= options.min_tet_volume_m3) rep.bad_tets = bad;
+  const bool failed = rep.min_signed_volume_m3 <= options.min_tet_volume_m3;
+  if (failed) rep.bad_tets = bad;
   if (report) *report = rep;
-  if (rep.min_signed_volume_m3 <= options.min_tet_volume_m3) {
+  if (failed) {
     std::ostringstream msg;
     int pinned_only = 0;
     for (int t : bad)

@@ -1,9 +1,10 @@
 #include "core/character/cast_builder.h"
 
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
-
-#include <tbb/parallel_for.h>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
@@ -17,16 +18,17 @@ namespace aura {
 
 absl::StatusOr<std::vector<CharacterModel>> BuildFamilyMembers(
     const FamilyTemplate& family, std::vector<Body> members, const ProgressFn& progress,
-    std::vector<CharacterBuildTimes>* times_out) {
+    std::vector<CharacterBuildTimes>* times_out, std::vector<int>* bad_tets_out) {
   std::vector<CharacterModel> models(members.size());
   std::vector<CharacterBuildTimes> all_times(members.size());
   std::vector<absl::Status> errors(members.size());
+  std::vector<std::vector<int>> bad(members.size());
   std::atomic<int> done{0};
   tbb::parallel_for(size_t{0}, members.size(), [&](size_t i) {
     const std::string name = members[i].name;
     CharacterBuildTimes& times = all_times[i];
     absl::StatusOr<CharacterModel> model =
-        BuildCharacterModel(family, std::move(members[i]), &times);
+        BuildCharacterModel(family, std::move(members[i]), &times, &bad[i]);
     if (!model.ok()) {
       errors[i] = model.status();
       return;
@@ -39,6 +41,23 @@ absl::StatusOr<std::vector<CharacterModel>> BuildFamilyMembers(
                                times.parts_s, times.total_s));
     }
   });
+  if (bad_tets_out) {
+    bad_tets_out->clear();
+    const absl::Status* first = nullptr;
+    for (size_t i = 0; i < errors.size(); ++i) {
+      if (errors[i].ok()) continue;
+      if (bad[i].empty()) {  // not a fit that left bad tets: that error, no union
+        bad_tets_out->clear();
+        return errors[i];
+      }
+      if (!first) first = &errors[i];
+      bad_tets_out->insert(bad_tets_out->end(), bad[i].begin(), bad[i].end());
+    }
+    std::sort(bad_tets_out->begin(), bad_tets_out->end());
+    bad_tets_out->erase(std::unique(bad_tets_out->begin(), bad_tets_out->end()),
+                        bad_tets_out->end());
+    if (first) return *first;
+  }
   for (const absl::Status& e : errors) {
     if (!e.ok()) return e;
   }

@@ -16,10 +16,13 @@ namespace aura {
 
 // Builds every body of `members` against `family` in parallel (oneTBB), reporting one progress
 // line per finished member with its stage times. Fails on the first member that fails.
-// `times`, if given, receives each member's stage times in member order.
+// `times`, if given, receives each member's stage times in member order. `bad_tets`, if given:
+// on failure, the union (sorted, no repeats) of the template tets the failing members' aura
+// fits could not keep (BuildCharacterModel), and the error is the first of a member that
+// failed otherwise, if any (then *bad_tets is empty).
 absl::StatusOr<std::vector<CharacterModel>> BuildFamilyMembers(
     const FamilyTemplate& family, std::vector<Body> members, const ProgressFn& progress = nullptr,
-    std::vector<CharacterBuildTimes>* times = nullptr);
+    std::vector<CharacterBuildTimes>* times = nullptr, std::vector<int>* bad_tets = nullptr);
 
 struct BuiltFamily {
   std::shared_ptr<const FamilyTemplate> family;

@@ -44,6 +44,19 @@ void CompleteAura(CharacterModel* m, const std::vector<uint8_t>* vertex_part,
   times->parts_s = SecondsSince(start);
 }
 
+// The template character's weights, parts and cylinders, and the ARAP factorisation on its
+// aura (set in out->model).
+absl::Status CompleteTemplate(FamilyTemplate* out, CharacterBuildTimes* times) {
+  try {
+    CompleteAura(&out->model, nullptr, nullptr, times);
+    out->fitter = std::make_shared<const ArapFitter>(out->model.aura);
+  } catch (const std::exception& e) {
+    return absl::InternalError(
+        absl::StrCat("template aura of ", out->model.body.name, ": ", e.what()));
+  }
+  return absl::OkStatus();
+}
+
 }  // namespace
 
 absl::StatusOr<std::shared_ptr<const FamilyTemplate>> BuildFamilyTemplate(
@@ -73,12 +86,7 @@ absl::StatusOr<std::shared_ptr<const FamilyTemplate>> BuildFamilyTemplate(
   Report(progress, absl::StrFormat("template aura: %d vertices, %d tetrahedra",
                                    m.aura.NumVertices(), m.aura.NumTets()));
   CharacterBuildTimes times;
-  try {
-    CompleteAura(&m, nullptr, nullptr, &times);
-    out->fitter = std::make_shared<const ArapFitter>(m.aura);
-  } catch (const std::exception& e) {
-    return absl::InternalError(absl::StrCat("template aura of ", m.body.name, ": ", e.what()));
-  }
+  if (absl::Status s = CompleteTemplate(out.get(), &times); !s.ok()) return s;
   Report(progress, absl::StrFormat("template aura: weights %.2f s, parts and cylinders %.2f s",
                                    times.weights_s, times.parts_s));
   out->min_tet_volume_m3 = options.min_tet_volume_m3;
@@ -107,13 +115,7 @@ absl::StatusOr<std::shared_ptr<const FamilyTemplate>> WithoutTemplateTets(
   out->model.aura_offset_m = family.model.aura_offset_m;
   out->model.aura = WithoutTets(family.model.aura, tets);
   CharacterBuildTimes times;
-  try {
-    CompleteAura(&out->model, nullptr, nullptr, &times);
-    out->fitter = std::make_shared<const ArapFitter>(out->model.aura);
-  } catch (const std::exception& e) {
-    return absl::InternalError(
-        absl::StrCat("pruned template aura of ", out->model.body.name, ": ", e.what()));
-  }
+  if (absl::Status s = CompleteTemplate(out.get(), &times); !s.ok()) return s;
   out->build_seconds = family.build_seconds + SecondsSince(start);
   out->model.build_seconds = out->build_seconds;
   return std::shared_ptr<const FamilyTemplate>(std::move(out));

@@ -1,7 +1,5 @@
 #include "core/character/family_fit.h"
 
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 
 #include "absl/strings/str_cat.h"
@@ -17,48 +15,22 @@ absl::StatusOr<BuiltFamily> BuildFamilyPruningGaps(std::shared_ptr<const FamilyT
   GapPruningReport report;
   report.region.setEmpty();
   const int original_tets = family->model.aura.NumTets() + family->model.aura.pruned_tets;
-  const size_t n = members.size();
   for (int round = 0;; ++round) {
-    std::vector<CharacterModel> models(n);
-    std::vector<absl::Status> errors(n);
-    std::vector<std::vector<int>> bad(n);
-    std::vector<CharacterBuildTimes> times(n);
-    tbb::parallel_for(size_t{0}, n, [&](size_t i) {
-      absl::StatusOr<CharacterModel> m =
-          BuildCharacterModel(*family, members[i], &times[i], &bad[i]);
-      if (m.ok()) {
-        models[i] = *std::move(m);
-      } else {
-        errors[i] = m.status();
-      }
-    });
     std::vector<int> prune;
-    const absl::Status* first_error = nullptr;
-    for (size_t i = 0; i < n; ++i) {
-      if (errors[i].ok()) continue;
-      if (!first_error) first_error = &errors[i];
-      if (bad[i].empty()) return errors[i];  // not a fit that left bad tets
-      prune.insert(prune.end(), bad[i].begin(), bad[i].end());
-    }
-    if (!first_error) {
-      for (size_t i = 0; i < n && progress; ++i) {
-        progress(
-            absl::StrFormat("[%d/%d] %s: aura fit %.2f s, weights %.2f s, parts %.2f s, "
-                            "total %.2f s",
-                            i + 1, n, members[i].name, times[i].aura_fit_s, times[i].weights_s,
-                            times[i].parts_s, times[i].total_s));
-      }
+    absl::StatusOr<std::vector<CharacterModel>> models =
+        BuildFamilyMembers(*family, members, progress, nullptr, &prune);
+    if (models.ok()) {
       if (report_out) *report_out = report;
-      return BuiltFamily{std::move(family), std::move(models)};
+      return BuiltFamily{std::move(family), *std::move(models)};
     }
-    std::sort(prune.begin(), prune.end());
-    prune.erase(std::unique(prune.begin(), prune.end()), prune.end());
+    const absl::Status error = models.status();
+    if (prune.empty()) return error;  // not a fit that left bad tets
     // Only narrow gaps may go, only so much, only so often: otherwise the members are too far
     // from the template, and the fit's error says where.
     const AuraMesh& aura = family->model.aura;
     const auto refuse = [&](const std::string& why) {
       if (progress) progress("not pruning: " + why);
-      return *first_error;
+      return error;
     };
     double farthest_m = 0;
     int far_tets = 0;

@@ -98,7 +98,6 @@ int RunFamily(const FamilyArgs& args) {
   Body template_body = std::move(bodies.front());
   bodies.erase(bodies.begin());
   const std::string family_name = template_body.name;
-  BuiltFamily built;
   // Real scans and sculpted meshes have creases finer than the crease layer can always open
   // (ears, lips, between toes). Tets left with four skin vertices are kept, and every member's
   // fit below still refuses any inverted or degenerate tet, so the guarantee holds per
@@ -113,7 +112,6 @@ int RunFamily(const FamilyArgs& args) {
   auto family =
       BuildFamilyTemplate(family_name, std::move(template_body), aura_options, progress.Fn());
   if (!family.ok()) return Fail(family.status());
-  built.family = *family;
   // Members whose skins arrange a narrow gap differently from the template's (the MakeHuman
   // woman's toes against the man's) leave tets there that no fit keeps: those are removed
   // from the template, and so from every member (family_fit.h).
@@ -127,8 +125,7 @@ int RunFamily(const FamilyArgs& args) {
                         "fitted",
                         pruning.pruned_tets, pruning.rounds));
   }
-  built = *std::move(fitted);
-  return SaveAndReport(built, args.out_dir, args.json, args.summary_path, progress);
+  return SaveAndReport(*fitted, args.out_dir, args.json, args.summary_path, progress);
 }
 
 int RunExport(const std::string& asset, const std::string& prefix) {
