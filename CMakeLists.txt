@@ -30,6 +30,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(absl REQUIRED)
+find_package(Ceres REQUIRED)
 
 include(cmake/AuraTarget.cmake)
 

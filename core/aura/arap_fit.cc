@@ -189,6 +189,26 @@ int ArapFitter::Untangle(const std::vector<int>& bad, int sweeps, Vertices* x_pt
   return moved;
 }
 
+std::vector<int> ArapFitter::FreeVerticesAround(const std::vector<int>& tets, int rings) const {
+  std::vector<char> seen(num_vertices(), 0);
+  std::vector<int> frontier;
+  for (int t : tets)
+    for (int i = 0; i < 4; ++i)
+      if (!seen[T_(t, i)]) seen[T_(t, i)] = 1, frontier.push_back(T_(t, i));
+  for (int r = 0; r < rings; ++r) {
+    std::vector<int> next;
+    for (int v : frontier)
+      for (int t : vertex_tets_[v])
+        for (int i = 0; i < 4; ++i)
+          if (!seen[T_(t, i)]) seen[T_(t, i)] = 1, next.push_back(T_(t, i));
+    frontier = std::move(next);
+  }
+  std::vector<int> out;
+  for (int v = num_fixed_; v < num_vertices(); ++v)
+    if (seen[v]) out.push_back(v);
+  return out;
+}
+
 std::string ArapFitter::Fit(const Vertices& skin, const ArapOptions& options, Vertices* out,
                             ArapReport* report) const {
   const auto start = std::chrono::steady_clock::now();
@@ -247,14 +267,27 @@ std::string ArapFitter::Fit(const Vertices& skin, const ArapOptions& options, Ve
     rep.min_signed_volume_m3 = min_volume(&bad);
     untangle();
   }
+  // Fallback 3: every free vertex near what is still bad moves at once.
+  if (rep.min_signed_volume_m3 <= options.min_tet_volume_m3 && options.global_untangle_rings > 0) {
+    const std::vector<int> verts = FreeVerticesAround(bad, options.global_untangle_rings);
+    rep.globally_untangled_vertices = static_cast<int>(verts.size());
+    UntangleRegion(grads_, T_, vertex_tets_, verts, UntangleOptions{}, &x);
+    bad.clear();
+    rep.min_signed_volume_m3 = min_volume(&bad);
+  }
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const bool failed = rep.min_signed_volume_m3 <= options.min_tet_volume_m3;
-  if (failed) rep.bad_tets = bad;
+  // What the fit could not keep: the tets at or below the bound (the ones merely under 5% of
+  // their rest volume were only where the fallbacks looked).
+  if (failed) {
+    for (int t : bad)
+      if (SignedVolumeOf(x, T_, t) <= options.min_tet_volume_m3) rep.bad_tets.push_back(t);
+  }
   if (report) *report = rep;
   if (failed) {
     std::ostringstream msg;
     int pinned_only = 0;
-    for (int t : bad)
+    for (int t : rep.bad_tets)
       pinned_only += T_(t, 0) < num_fixed_ && T_(t, 1) < num_fixed_ && T_(t, 2) < num_fixed_ &&
                      T_(t, 3) < num_fixed_;
     if (pinned_only > 0)
@@ -262,9 +295,9 @@ std::string ArapFitter::Fit(const Vertices& skin, const ArapOptions& options, Ve
           << "(no free vertex to move); ";
     // Where they are, so the user can see which region of the two skins differs too much.
     Eigen::AlignedBox3d where;
-    for (int t : bad)
+    for (int t : rep.bad_tets)
       for (int i = 0; i < 4; ++i) where.extend(x.row(T_(t, i)).transpose());
-    msg << "FitAura: " << bad.size() << " tets at or below the volume bound "
+    msg << "FitAura: " << rep.bad_tets.size() << " tets at or below the volume bound "
         << options.min_tet_volume_m3 << " m^3 (min " << rep.min_signed_volume_m3 << ") after "
         << rep.repair_rounds << " repair rounds, within x [" << where.min().x() << ", "
         << where.max().x() << "], y [" << where.min().y() << ", " << where.max().y() << "], z ["

@@ -5,14 +5,15 @@
 // minimised by local (polar decomposition) / global (one prefactored sparse solve) steps.
 #pragma once
 
-#include <memory>
-#include <string>
-
 #include <Eigen/Core>
 #include <Eigen/SparseCholesky>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "core/aura/aura_mesh.h"
 #include "core/aura/tet_fem.h"
+#include "core/aura/tet_untangle.h"
 
 namespace aura {
 
@@ -29,17 +30,20 @@ struct ArapOptions {
   int max_repair_rounds = 4;
   // Gauss-Seidel sweeps of the local untangling per repair attempt.
   int untangle_sweeps = 30;
+  // Last fallback, when tets are still below the bound: all free vertices within this many
+  // vertex rings of the bad tets untangled together (tet_untangle.h); 0 turns it off.
+  int global_untangle_rings = 3;
 };
 
 struct ArapReport {
   int iterations = 0;     // local/global iterations over all rounds
   int repair_rounds = 0;  // stiffening rounds used
   int untangled_vertices = 0;  // free vertices the local untangling moved
+  int globally_untangled_vertices = 0;  // free vertices given to the global untangling
   double min_signed_volume_m3 = 0;
   double last_step_m = 0;  // max vertex move of the last iteration
   double seconds = 0;
-  // When the fit fails: the tets left at or below the volume bound or below 5% of their rest
-  // volume (rows of the template's T).
+  // When the fit fails: the tets left at or below the volume bound (rows of the template's T).
   std::vector<int> bad_tets;
 };
 
@@ -74,6 +78,8 @@ class ArapFitter {
   // soft minimum, a move being kept only if the true minimum improves. Returns the number
   // of vertices moved.
   int Untangle(const std::vector<int>& bad, int sweeps, Vertices* x) const;
+  // The free vertices within `rings` vertex rings of `tets`, sorted.
+  std::vector<int> FreeVerticesAround(const std::vector<int>& tets, int rings) const;
 
   Vertices rest_;
   Tetrahedra T_;

@@ -46,6 +46,10 @@ struct AuraOptions {
   int crease_rounds = 3;
   CreaseLayerOptions crease;
   bool allow_all_skin_tets = false;
+  // Split every chord, an edge between two skin vertices that is no skin edge (crease_layer.h),
+  // so that every tet's skin vertices lie on one skin face. Real meshes whose creases slide
+  // between members (toes) need it; it adds a free vertex per chord.
+  bool split_skin_chords = false;
   // TetGen program; empty: look up "tetgen" on PATH.
   std::string tetgen_program;
 

@@ -1,13 +1,13 @@
 #include "core/aura/crease_layer.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 #include <unordered_map>
-
-#include <Eigen/Geometry>
 
 #include "core/aura/aura_mesh.h"
 #include "core/geometry/tetrahedron.h"
@@ -288,6 +288,85 @@ int StarInsertIntoAllSkinTets(int ns, double min_volume_m3, double min_dihedral_
   }
   if (inserted) *inserted = count;
   return left;
+}
+
+int SplitSkinChords(const Triangles& skin_faces, int ns, Vertices* V_ptr, Tetrahedra* T_ptr) {
+  Vertices& V = *V_ptr;
+  Tetrahedra& T = *T_ptr;
+  using Edge = std::pair<int, int>;
+  const auto key = [](int a, int b) { return a < b ? Edge{a, b} : Edge{b, a}; };
+  std::set<Edge> skin_edges;
+  for (int f = 0; f < skin_faces.rows(); ++f)
+    for (int k = 0; k < 3; ++k)
+      skin_edges.insert(key(skin_faces(f, k), skin_faces(f, (k + 1) % 3)));
+  std::set<Edge> chords;
+  for (int t = 0; t < T.rows(); ++t)
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j)
+        if (T(t, i) < ns && T(t, j) < ns && !skin_edges.count(key(T(t, i), T(t, j))))
+          chords.insert(key(T(t, i), T(t, j)));
+  if (chords.empty()) return 0;
+
+  std::vector<Eigen::Vector4i> tets(T.rows());
+  std::vector<std::vector<int>> vertex_tets(V.rows());
+  for (int t = 0; t < T.rows(); ++t) {
+    tets[t] = T.row(t).transpose();
+    for (int i = 0; i < 4; ++i) vertex_tets[T(t, i)].push_back(t);
+  }
+  std::vector<Eigen::Vector3d> points(V.rows());
+  for (int v = 0; v < V.rows(); ++v) points[v] = V.row(v).transpose();
+  for (const auto& [a, b] : chords) {
+    // Splitting another chord never removes this one (only the split edge disappears).
+    std::vector<int> around;
+    for (int t : vertex_tets[a])
+      if ((tets[t].array() == b).any()) around.push_back(t);
+    // The point on the chord whose halves have the largest minimum dihedral angle (the tets
+    // across a narrow gap are flat already; halving them at the midpoint can flatten them
+    // further than at a point nearer one side).
+    const auto worst_dihedral = [&](const Eigen::Vector3d& p) {
+      double worst = 180;
+      for (int t : around) {
+        for (int keep : {a, b}) {
+          Eigen::Vector3d q[4];
+          for (int i = 0; i < 4; ++i) {
+            const int v = tets[t][i];
+            q[i] = (v == a || v == b) && v != keep ? p : points[v];
+          }
+          worst = std::min(worst, MinDihedralAngleDeg(q[0], q[1], q[2], q[3]));
+        }
+      }
+      return worst;
+    };
+    Eigen::Vector3d split = 0.5 * (points[a] + points[b]);
+    double best = worst_dihedral(split);
+    for (double s : {0.4, 0.6, 0.3, 0.7, 0.2, 0.8}) {
+      const Eigen::Vector3d p = (1 - s) * points[a] + s * points[b];
+      if (const double d = worst_dihedral(p); d > best) best = d, split = p;
+    }
+    const int m = static_cast<int>(points.size());
+    points.push_back(split);
+    vertex_tets.emplace_back();
+    for (int t : around) {
+      // t keeps a's half (b -> m); the new tet takes b's half (a -> m).
+      Eigen::Vector4i half_b = tets[t];
+      for (int i = 0; i < 4; ++i) {
+        if (tets[t][i] == b) tets[t][i] = m;
+        if (half_b[i] == a) half_b[i] = m;
+      }
+      const int n = static_cast<int>(tets.size());
+      tets.push_back(half_b);
+      auto& around_b = vertex_tets[b];
+      *std::find(around_b.begin(), around_b.end(), t) = n;
+      for (int i = 0; i < 4; ++i)
+        if (half_b[i] != b) vertex_tets[half_b[i]].push_back(n);
+      vertex_tets[m].push_back(t);
+    }
+  }
+  V.resize(static_cast<Eigen::Index>(points.size()), 3);
+  for (size_t v = 0; v < points.size(); ++v) V.row(v) = points[v].transpose();
+  T.resize(static_cast<Eigen::Index>(tets.size()), 4);
+  for (size_t t = 0; t < tets.size(); ++t) T.row(t) = tets[t].transpose();
+  return static_cast<int>(chords.size());
 }
 
 }  // namespace aura

@@ -14,6 +14,11 @@
 //   3. StarInsertIntoAllSkinTets: for any still left (typically a wedge filling a concave
 //      fold of the skin, two skin faces, too close to the skin for TetGen to take a point),
 //      a new free vertex whose star replaces the tet and its neighbours.
+// A weaker form of the same trap: a free vertex whose tets also hold skin vertices of both
+// sheets of a crease (a "chord", an edge between two skin vertices that is no skin edge) must
+// lie on the right side of planes through both sheets at once; a character whose sheets slide
+// along each other (the toes of two real meshes) can leave no such place. SplitSkinChords
+// removes every chord, so that the skin vertices of any tet lie on one skin face.
 #pragma once
 
 #include <vector>
@@ -83,5 +88,11 @@ FlipReport FlipOutAllSkinTets(const Vertices& V, int num_skin_vertices, double m
 int StarInsertIntoAllSkinTets(int num_skin_vertices, double min_volume_m3,
                               double min_dihedral_deg, Vertices* V, Tetrahedra* T,
                               int* inserted = nullptr);
+
+// Splits every chord of T (an edge joining two skin vertices, < num_skin_vertices, that is not
+// an edge of skin.F) at its midpoint: each tet around it is halved, the midpoint becomes a new
+// free vertex (appended to V). Positive tets stay positive, the boundary is unchanged, and no
+// chord is made (every new edge ends at a new vertex). Returns the number of chords split.
+int SplitSkinChords(const Triangles& skin_faces, int num_skin_vertices, Vertices* V, Tetrahedra* T);
 
 }  // namespace aura

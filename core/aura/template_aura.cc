@@ -191,6 +191,7 @@ AuraMesh BuildTemplateAura(const TriMesh& skin, const AuraOptions& options,
                                                options.min_dihedral_deg, &tg.T).flips;
     }
   }
+  if (options.split_skin_chords) rep.skin_chords_split = SplitSkinChords(skin.F, ns, &tg.V, &tg.T);
   rep.all_skin_tets_remaining = static_cast<int>(AllSkinTets(tg.T, ns).size());
   rep.seconds_tetgen = Since(t);
   if (rep.all_skin_tets_remaining > 0 && !options.allow_all_skin_tets)

@@ -8,7 +8,9 @@
 //      body, boundary preserved (-Y) and a quality bound (-q);
 //      if that mesh has tets with all four vertices on the skin (the ARAP fit could not move
 //      them), again with a crease layer of free points off the skin there, then with the
-//      centroids of what remains, and 2-3 flips for the last few (crease_layer.h);
+//      centroids of what remains, and 2-3 flips for the last few (crease_layer.h); with
+//      AuraOptions::split_skin_chords, every edge between two skin vertices that is no skin
+//      edge split too;
 //   5. checks: skin rows unchanged and first, no Steiner point on either surface, inner
 //      boundary == skin triangles, every tet positive above a volume bound and above a
 //      minimum dihedral angle, no all-skin tet.
@@ -37,6 +39,7 @@ struct AuraBuildReport {
   int crease_tetgen_failures = 0;  // ... and that failed (the previous mesh was kept)
   int all_skin_flips = 0;   // 2-3 flips that removed the last all-skin tets
   int all_skin_star_points = 0;  // free vertices inserted (with their star) for the rest
+  int skin_chords_split = 0;     // AuraOptions::split_skin_chords: chords split (one vertex each)
   TetMeshQuality quality;
   double seconds_grid = 0, seconds_iso = 0, seconds_remesh = 0, seconds_tetgen = 0;
   double seconds_total = 0;

@@ -1,5 +1,6 @@
 #include "core/character/character_summary.h"
 
+#include "core/aura/skin_face_tets.h"
 #include "core/geometry/mesh_topology.h"
 
 namespace aura {
@@ -15,6 +16,10 @@ CharacterSummary Summarize(const CharacterModel& m) {
   s.aura_vertices = m.aura.NumVertices();
   s.aura_tetrahedra = m.aura.NumTets();
   s.aura_pruned_tetrahedra = m.aura.pruned_tets;
+  if (m.aura.pruned_tets > 0) {
+    for (const SkinFaceTet& f : SkinFaceTets(m.aura, m.body.skin))
+      s.skin_triangles_without_tet += f.tet < 0;
+  }
   s.min_signed_tet_volume_m3 = MeasureTetMesh(m.aura.V, m.aura.T).min_signed_volume_m3;
   const bool skin_closed = AnalyzeTopology(m.body.skin).closed_manifold();
   const bool outer_closed = AnalyzeTopology(TriMesh{m.aura.V, m.aura.outer_faces}).closed_manifold();
@@ -34,6 +39,7 @@ nlohmann::json ToJson(const CharacterSummary& s) {
       {"aura_vertices", s.aura_vertices},
       {"aura_tetrahedra", s.aura_tetrahedra},
       {"aura_pruned_tetrahedra", s.aura_pruned_tetrahedra},
+      {"skin_triangles_without_tet", s.skin_triangles_without_tet},
       {"min_signed_tet_volume_m3", s.min_signed_tet_volume_m3},
       {"watertight", s.watertight},
       {"build_seconds", s.build_seconds},

@@ -24,7 +24,7 @@ struct GapPruningOptions {
   // skin means the members differ too much, and the build fails.
   double max_skin_distance_m = 0.005;
   // At most this fraction of the template's tets may go (the MakeHuman woman against the man:
-  // 1.5%).
+  // 0.75%).
   double max_pruned_fraction = 0.03;
 };
 

@@ -95,8 +95,7 @@ TEST_F(ArapFitTest, CollapsedSkinIsReportedNotReturned) {
   ArapReport report;
   const std::string err = ArapFitter(*shell_).Fit(flat, opt, &out, &report);
   EXPECT_NE(err.find("volume bound"), std::string::npos) << err;
-  // The report names exactly the tets that are too small: below the bound, or below
-  // 5% of their rest volume.
+  // The report names exactly the tets the fit could not keep: at or below the bound.
   std::vector<char> listed(shell_->NumTets(), 0);
   for (int t : report.bad_tets) listed[t] = 1;
   ASSERT_FALSE(report.bad_tets.empty());
@@ -105,9 +104,7 @@ TEST_F(ArapFitTest, CollapsedSkinIsReportedNotReturned) {
       return SignedVolume(V.row(shell_->T(t, 0)), V.row(shell_->T(t, 1)), V.row(shell_->T(t, 2)),
                           V.row(shell_->T(t, 3)));
     };
-    const bool small =
-        volume(out) < opt.min_tet_volume_m3 || volume(out) < 0.05 * volume(shell_->V);
-    ASSERT_EQ(listed[t] != 0, small) << "tet " << t;
+    ASSERT_EQ(listed[t] != 0, volume(out) <= opt.min_tet_volume_m3) << "tet " << t;
   }
 }
 

@@ -2,12 +2,28 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "core/aura/aura_mesh.h"
 #include "core/geometry/tetrahedron.h"
 #include "tests/aura/test_shapes.h"
 
 namespace aura {
 namespace {
+
+double TotalVolume(const Vertices& V, const Tetrahedra& T) {
+  double vol = 0;
+  for (int t = 0; t < T.rows(); ++t)
+    vol += SignedVolume(V.row(T(t, 0)), V.row(T(t, 1)), V.row(T(t, 2)), V.row(T(t, 3)));
+  return vol;
+}
+
+double BoundaryArea(const Vertices& V, const Triangles& F) {
+  double area = 0;
+  for (int f = 0; f < F.rows(); ++f)
+    area += 0.5 * (V.row(F(f, 1)) - V.row(F(f, 0))).cross(V.row(F(f, 2)) - V.row(F(f, 0))).norm();
+  return area;
+}
 
 // Two unit-ish spheres 4 cm apart along X: a crease of known width.
 TriMesh TwoSpheres(double radius, double gap) {
@@ -107,6 +123,66 @@ TEST(CreaseLayer, NoFlipWhenTheEdgeMissesTheSharedFace) {
   EXPECT_EQ(rep.flips, 0);
   EXPECT_EQ(rep.remaining, 1);
   EXPECT_EQ(T.rows(), 2);
+}
+
+// Edges of T between two skin vertices that are not skin edges.
+int CountChords(const Tetrahedra& T, const Triangles& skin_faces, int ns) {
+  std::set<std::pair<int, int>> skin_edges, chords;
+  for (int f = 0; f < skin_faces.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = skin_faces(f, k), b = skin_faces(f, (k + 1) % 3);
+      skin_edges.insert({std::min(a, b), std::max(a, b)});
+    }
+  for (int t = 0; t < T.rows(); ++t)
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) {
+        const std::pair<int, int> e{std::min(T(t, i), T(t, j)), std::max(T(t, i), T(t, j))};
+        if (e.second < ns && !skin_edges.count(e)) chords.insert(e);
+      }
+  return static_cast<int>(chords.size());
+}
+
+TEST(CreaseLayer, SplittingChordsLeavesEveryTetsSkinVerticesOnOneSkinFace) {
+  // Sheet 1: skin face (0, 1, 2) in z = 0. Sheet 2: skin face (3, 4, 5) at z = 0.4, a gap away.
+  // One tet bridges the gap with three skin vertices of sheet 1 and one of sheet 2, a second
+  // one holds a free vertex (6) too.
+  Vertices V(7, 3);
+  V << 0, 0, 0, 1, 0, 0, 0, 1, 0,                   // sheet 1
+      0.3, 0.3, 0.4, 1.3, 0.3, 0.4, 0.3, 1.3, 0.4,  // sheet 2
+      0.6, -0.4, 0.2;                               // free
+  Triangles skin(2, 3);
+  skin << 0, 1, 2, 3, 5, 4;
+  Tetrahedra T(2, 4);
+  T << 0, 1, 2, 3,  // chords 0-3, 1-3, 2-3
+      0, 3, 1, 6;   // shares chords 0-3 and 1-3
+  for (int t = 0; t < 2; ++t)
+    if (SignedVolume(V.row(T(t, 0)), V.row(T(t, 1)), V.row(T(t, 2)), V.row(T(t, 3))) < 0)
+      std::swap(T(t, 2), T(t, 3));
+  const double volume = TotalVolume(V, T);
+  const Triangles boundary = BoundaryFaces(T);
+  ASSERT_EQ(CountChords(T, skin, 6), 3);
+
+  EXPECT_EQ(SplitSkinChords(skin, 6, &V, &T), 3);
+  EXPECT_EQ(V.rows(), 10);  // one free vertex per chord
+  EXPECT_EQ(CountChords(T, skin, 6), 0);
+  EXPECT_GT(MinSignedVolume(V, T), 0);
+  EXPECT_NEAR(TotalVolume(V, T), volume, 1e-12);
+  // The split points lie on their chords, strictly inside.
+  for (int v = 7; v < 10; ++v) {
+    EXPECT_GT(V(v, 2), 0);
+    EXPECT_LT(V(v, 2), 0.4);
+  }
+  // Every tet's skin vertices now lie on one skin face; the boundary is the same surface (its
+  // faces on the chords are split with them, so compare areas).
+  for (int t = 0; t < T.rows(); ++t) {
+    std::set<int> sheet;
+    for (int k = 0; k < 4; ++k)
+      if (T(t, k) < 6) sheet.insert(T(t, k) < 3 ? 1 : 2);
+    EXPECT_LE(sheet.size(), 1u) << "tet " << t;
+  }
+  EXPECT_NEAR(BoundaryArea(V, BoundaryFaces(T)), BoundaryArea(V, boundary), 1e-12);
+  // Nothing left to split.
+  EXPECT_EQ(SplitSkinChords(skin, 6, &V, &T), 0);
 }
 
 }  // namespace

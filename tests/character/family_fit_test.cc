@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "core/character/character_codec.h"
+#include "core/character/character_summary.h"
 #include "core/geometry/tetrahedron.h"
 #include "core/io/family.h"
 
@@ -31,7 +32,8 @@ ManAndWoman Import() {
   AuraOptions options;
   options.allow_all_skin_tets = true;
   options.min_tet_volume_m3 = 1e-14;
-  options.min_dihedral_deg = 0.5;
+  options.min_dihedral_deg = 0.4;
+  options.split_skin_chords = true;
   auto family = BuildFamilyTemplate("mh", std::move(imported->bodies[0]), options);
   EXPECT_TRUE(family.ok()) << family.status();
   if (family.ok()) out.family = *family;
@@ -53,7 +55,7 @@ TEST(FamilyFit, TheMakeHumanWomanFitsOnceTheToeGapsArePruned) {
   ASSERT_FALSE(bad.empty());
   // Too small a budget: the fit's own error comes back.
   GapPruningOptions tight;
-  tight.max_pruned_fraction = 0.001;
+  tight.max_pruned_fraction = 0.0005;
   const auto refused = BuildFamilyPruningGaps(f.family, f.members, tight);
   ASSERT_FALSE(refused.ok());
   EXPECT_EQ(refused.status(), direct.status());
@@ -78,6 +80,13 @@ TEST(FamilyFit, TheMakeHumanWomanFitsOnceTheToeGapsArePruned) {
     EXPECT_EQ(ValidateAuraMesh(m->aura, m->body.skin, 1e-14), "");
     EXPECT_GT(MinSignedVolume(m->aura.V, m->aura.T), 1e-14);
   }
+  // What pruning gives up: the skin triangles of those gaps bound no tet; chord splitting and
+  // the global untangling keep them few (MakeHuman: 79 of 26756).
+  const CharacterSummary summary = Summarize(woman);
+  std::printf("  %d of %d skin triangles bound no tet\n", summary.skin_triangles_without_tet,
+              summary.skin_triangles);
+  EXPECT_GT(summary.skin_triangles_without_tet, 0);
+  EXPECT_LT(summary.skin_triangles_without_tet, 0.005 * summary.skin_triangles);
   // The count survives the asset file.
   const auto decoded = FromAssetProto(ToAssetProto(woman));
   ASSERT_TRUE(decoded.ok()) << decoded.status();

@@ -108,7 +108,11 @@ int RunFamily(const FamilyArgs& args) {
   // legitimately tiny and flatter where a fine skin meets a coarse offset surface: the
   // acceptance bounds are relaxed accordingly (barycentric lookups stay well posed).
   aura_options.min_tet_volume_m3 = 1e-14;
-  aura_options.min_dihedral_deg = 0.5;
+  // Their creases also slide between members (the toes), which a tet holding skin vertices of
+  // both sides of a gap cannot follow (crease_layer.h); splitting those tets' chords halves
+  // tets that are flat already (MakeHuman man: 0.45 deg at worst).
+  aura_options.split_skin_chords = true;
+  aura_options.min_dihedral_deg = 0.4;
   auto family =
       BuildFamilyTemplate(family_name, std::move(template_body), aura_options, progress.Fn());
   if (!family.ok()) return Fail(family.status());
@@ -149,12 +153,12 @@ int RunInspect(const std::string& asset, bool json) {
   }
   std::printf(
       "%s (%s family)\n  height %.3f m, mass %.1f kg\n  skin: %d vertices, %d triangles\n"
-      "  aura: %d vertices, %d tetrahedra (%d pruned from narrow gaps), min signed volume "
-      "%.3g m^3, %s\n"
+      "  aura: %d vertices, %d tetrahedra (%d pruned from narrow gaps, leaving %d skin "
+      "triangles without a tet), min signed volume %.3g m^3, %s\n"
       "  built in %.2f s\n",
       s.name.c_str(), s.family.c_str(), s.height_m, s.mass_kg, s.skin_vertices, s.skin_triangles,
-      s.aura_vertices, s.aura_tetrahedra, s.aura_pruned_tetrahedra, s.min_signed_tet_volume_m3,
-      s.watertight ? "watertight" : "NOT watertight", s.build_seconds);
+      s.aura_vertices, s.aura_tetrahedra, s.aura_pruned_tetrahedra, s.skin_triangles_without_tet,
+      s.min_signed_tet_volume_m3, s.watertight ? "watertight" : "NOT watertight", s.build_seconds);
   return 0;
 }
 
