@@ -270,10 +270,12 @@ std::string ArapFitter::Fit(const Vertices& skin, const ArapOptions& options, Ve
   // Fallback 3: every free vertex near what is still bad moves at once.
   if (rep.min_signed_volume_m3 <= options.min_tet_volume_m3 && options.global_untangle_rings > 0) {
     const std::vector<int> verts = FreeVerticesAround(bad, options.global_untangle_rings);
-    rep.globally_untangled_vertices = static_cast<int>(verts.size());
-    UntangleRegion(grads_, T_, vertex_tets_, verts, UntangleOptions{}, &x);
-    bad.clear();
-    rep.min_signed_volume_m3 = min_volume(&bad);
+    if (verts.size() <= options.max_global_untangle_fraction * nf) {
+      rep.globally_untangled_vertices = static_cast<int>(verts.size());
+      UntangleRegion(grads_, T_, vertex_tets_, verts, UntangleOptions{}, &x);
+      bad.clear();
+      rep.min_signed_volume_m3 = min_volume(&bad);
+    }
   }
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const bool failed = rep.min_signed_volume_m3 <= options.min_tet_volume_m3;

@@ -33,6 +33,9 @@ struct ArapOptions {
   // Last fallback, when tets are still below the bound: all free vertices within this many
   // vertex rings of the bad tets untangled together (tet_untangle.h); 0 turns it off.
   int global_untangle_rings = 3;
+  // ... unless that region holds more than this fraction of the free vertices: folds that
+  // large mean skins too far apart for any untangling (and it would take minutes).
+  double max_global_untangle_fraction = 0.25;
 };
 
 struct ArapReport {

@@ -95,6 +95,8 @@ TEST_F(ArapFitTest, CollapsedSkinIsReportedNotReturned) {
   ArapReport report;
   const std::string err = ArapFitter(*shell_).Fit(flat, opt, &out, &report);
   EXPECT_NE(err.find("volume bound"), std::string::npos) << err;
+  // Folds everywhere: too large a region for the global untangling, which is skipped.
+  EXPECT_EQ(report.globally_untangled_vertices, 0);
   // The report names exactly the tets the fit could not keep: at or below the bound.
   std::vector<char> listed(shell_->NumTets(), 0);
   for (int t : report.bad_tets) listed[t] = 1;
