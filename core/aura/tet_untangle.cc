@@ -145,7 +145,7 @@ UntangleReport UntangleRegion(const TetGradients& rest, const Tetrahedra& T,
     energy->Evaluate(p.data(), &before, nullptr);
     ceres::GradientProblemSolver::Summary summary;
     ceres::Solve(solver_options, problem, p.data(), &summary);
-    report.evaluations += summary.num_cost_evaluations;
+    report.iterations += static_cast<int>(summary.iterations.size());
     double after = 0;
     energy->Evaluate(p.data(), &after, nullptr);
     min_det = energy->MinDet(p.data());

@@ -29,7 +29,7 @@ struct UntangleOptions {
 
 struct UntangleReport {
   int rounds = 0;
-  int evaluations = 0;
+  int iterations = 0;  // L-BFGS iterations over all rounds
   double min_volume_ratio_before = 0;
   double min_volume_ratio = 0;  // after
   bool untangled = false;       // min_volume_ratio > 0

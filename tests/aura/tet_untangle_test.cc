@@ -117,6 +117,8 @@ TEST(UntangleRegion, OpensFoldsAndLeavesPinnedVerticesAlone) {
 
   const UntangleReport report = UntangleRegion(rest, g.T, vertex_tets, g.interior, {}, &x);
   EXPECT_TRUE(report.untangled);
+  EXPECT_GT(report.rounds, 0);
+  EXPECT_GT(report.iterations, 0);
   EXPECT_LT(report.min_volume_ratio_before, 0);
   EXPECT_GE(report.min_volume_ratio, UntangleOptions{}.min_volume_ratio);
   EXPECT_NEAR(MinVolumeRatio(x, g, rest), report.min_volume_ratio, 1e-12);
