@@ -11,6 +11,7 @@
 #include <Eigen/SVD>
 #include <tbb/parallel_for.h>
 
+#include "core/aura/tet_untangle.h"
 #include "core/geometry/tetrahedron.h"
 
 namespace aura {

@@ -5,15 +5,15 @@
 // minimised by local (polar decomposition) / global (one prefactored sparse solve) steps.
 #pragma once
 
-#include <Eigen/Core>
-#include <Eigen/SparseCholesky>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+#include <Eigen/SparseCholesky>
+
 #include "core/aura/aura_mesh.h"
 #include "core/aura/tet_fem.h"
-#include "core/aura/tet_untangle.h"
 
 namespace aura {
 

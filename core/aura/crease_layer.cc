@@ -1,6 +1,5 @@
 #include "core/aura/crease_layer.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -8,6 +7,8 @@
 #include <map>
 #include <set>
 #include <unordered_map>
+
+#include <Eigen/Geometry>
 
 #include "core/aura/aura_mesh.h"
 #include "core/geometry/tetrahedron.h"

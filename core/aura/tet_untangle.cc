@@ -1,13 +1,13 @@
 #include "core/aura/tet_untangle.h"
 
-#include <ceres/gradient_problem.h>
-#include <ceres/gradient_problem_solver.h>
-
-#include <Eigen/Geometry>
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include <ceres/gradient_problem.h>
+#include <ceres/gradient_problem_solver.h>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
 
 namespace aura {
 namespace {
@@ -30,15 +30,22 @@ double Chi(double D, double eps, double root) {
 // The region's energy as a function of its free vertices' coordinates (3 per vertex).
 class RegionEnergy final : public ceres::FirstOrderFunction {
  public:
+  // param_of_vertex[v]: index of v's first coordinate in the parameters, -1 if v is fixed at
+  // x.row(v).
   RegionEnergy(const TetGradients& rest, const Tetrahedra& T, const std::vector<int>& tets,
-               const std::vector<int>& param_of_vertex, const Vertices& x, double theta)
-      : rest_(rest), T_(T), tets_(tets), param_(param_of_vertex), x_(x), theta_(theta) {
-    for (int v = 0; v < static_cast<int>(param_.size()); ++v) num_params_ += param_[v] >= 0 ? 3 : 0;
-  }
+               const std::vector<int>& param_of_vertex, int num_params, const Vertices& x,
+               double theta)
+      : rest_(rest),
+        T_(T),
+        tets_(tets),
+        param_(param_of_vertex),
+        x_(x),
+        theta_(theta),
+        num_params_(num_params) {}
   void set_eps(double eps) { eps_ = eps; }
   int NumParameters() const override { return num_params_; }
 
-  Eigen::Matrix3d Gradient(int t, const double* p) const {
+  Eigen::Matrix3d DeformationGradient(int t, const double* p) const {
     Eigen::Matrix<double, 4, 3> X;
     for (int i = 0; i < 4; ++i) {
       const int v = T_(t, i);
@@ -53,7 +60,7 @@ class RegionEnergy final : public ceres::FirstOrderFunction {
     double E = 0;
     if (gradient) std::fill(gradient, gradient + num_params_, 0.0);
     for (int t : tets_) {
-      const Eigen::Matrix3d F = Gradient(t, p);
+      const Eigen::Matrix3d F = DeformationGradient(t, p);
       const double vol = rest_.volumes[t];
       Eigen::Matrix3d dF;
       E += vol * TetDistortionEnergy(F, eps_, theta_, gradient ? &dF : nullptr);
@@ -73,7 +80,7 @@ class RegionEnergy final : public ceres::FirstOrderFunction {
 
   double MinDet(const double* p) const {
     double m = std::numeric_limits<double>::infinity();
-    for (int t : tets_) m = std::min(m, Gradient(t, p).determinant());
+    for (int t : tets_) m = std::min(m, DeformationGradient(t, p).determinant());
     return m;
   }
 
@@ -84,8 +91,8 @@ class RegionEnergy final : public ceres::FirstOrderFunction {
   const std::vector<int>& param_;
   const Vertices& x_;
   const double theta_;
+  const int num_params_;
   double eps_ = 1;
-  int num_params_ = 0;
 };
 
 }  // namespace
@@ -125,7 +132,8 @@ UntangleReport UntangleRegion(const TetGradients& rest, const Tetrahedra& T,
   tets.erase(std::unique(tets.begin(), tets.end()), tets.end());
   if (p.empty()) return report;
 
-  auto* energy = new RegionEnergy(rest, T, tets, param, *x, options.theta);
+  auto* energy =
+      new RegionEnergy(rest, T, tets, param, static_cast<int>(p.size()), *x, options.theta);
   ceres::GradientProblem problem(energy);  // takes ownership
   ceres::GradientProblemSolver::Options solver_options;
   solver_options.max_num_iterations = options.iterations_per_round;

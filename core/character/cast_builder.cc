@@ -1,10 +1,10 @@
 #include "core/character/cast_builder.h"
 
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
+
+#include <tbb/parallel_for.h>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
