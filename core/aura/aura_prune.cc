@@ -2,7 +2,8 @@
 
 namespace aura {
 
-AuraMesh WithoutTets(const AuraMesh& aura, const std::vector<int>& tets) {
+AuraMesh WithoutTets(const AuraMesh& aura, const std::vector<int>& tets,
+                     std::vector<int>* source_rows) {
   std::vector<char> drop(aura.T.rows(), 0);
   for (int t : tets) drop[t] = 1;
   int kept_tets = 0;
@@ -17,8 +18,11 @@ AuraMesh WithoutTets(const AuraMesh& aura, const std::vector<int>& tets) {
   }
   std::vector<int> new_index(nv, -1);
   int kept_vertices = 0;
+  if (source_rows) source_rows->clear();
   for (int v = 0; v < nv; ++v) {
-    if (used[v]) new_index[v] = kept_vertices++;
+    if (!used[v]) continue;
+    new_index[v] = kept_vertices++;
+    if (source_rows) source_rows->push_back(v);
   }
 
   AuraMesh out;

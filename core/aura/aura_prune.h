@@ -22,7 +22,9 @@ namespace aura {
 // that no remaining tet uses go too (the rest keep their order), skin rows all stay.
 // rest_signed_distance and outer_faces follow the new numbering (outer faces of a dropped
 // vertex go); weights and parts are cleared, to be computed again on the new mesh.
-// pruned_tets grows by the number of tets removed.
-AuraMesh WithoutTets(const AuraMesh& aura, const std::vector<int>& tets);
+// pruned_tets grows by the number of tets removed. *source_rows (if given) receives, for every
+// vertex of the result, its row in `aura`, so positions fitted on `aura` can follow.
+AuraMesh WithoutTets(const AuraMesh& aura, const std::vector<int>& tets,
+                     std::vector<int>* source_rows = nullptr);
 
 }  // namespace aura

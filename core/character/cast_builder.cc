@@ -18,17 +18,20 @@ namespace aura {
 
 absl::StatusOr<std::vector<CharacterModel>> BuildFamilyMembers(
     const FamilyTemplate& family, std::vector<Body> members, const ProgressFn& progress,
-    std::vector<CharacterBuildTimes>* times_out, std::vector<int>* bad_tets_out) {
+    std::vector<CharacterBuildTimes>* times_out, MemberFits* fits) {
   std::vector<CharacterModel> models(members.size());
   std::vector<CharacterBuildTimes> all_times(members.size());
   std::vector<absl::Status> errors(members.size());
-  std::vector<std::vector<int>> bad(members.size());
+  std::vector<MemberAuraFit> member_fits(members.size());
+  const auto kept = [&](size_t i) -> const Vertices* {
+    return fits && i < fits->kept.size() ? &fits->kept[i] : nullptr;
+  };
   std::atomic<int> done{0};
   tbb::parallel_for(size_t{0}, members.size(), [&](size_t i) {
     const std::string name = members[i].name;
     CharacterBuildTimes& times = all_times[i];
     absl::StatusOr<CharacterModel> model =
-        BuildCharacterModel(family, std::move(members[i]), &times, &bad[i]);
+        BuildCharacterModel(family, std::move(members[i]), &times, &member_fits[i], kept(i));
     if (!model.ok()) {
       errors[i] = model.status();
       return;
@@ -41,21 +44,24 @@ absl::StatusOr<std::vector<CharacterModel>> BuildFamilyMembers(
                                times.parts_s, times.total_s));
     }
   });
-  if (bad_tets_out) {
-    bad_tets_out->clear();
+  if (fits) {
+    std::vector<int>& bad = fits->bad_tets;
+    bad.clear();
     const absl::Status* first = nullptr;
     for (size_t i = 0; i < errors.size(); ++i) {
       if (errors[i].ok()) continue;
-      if (bad[i].empty()) {  // not a fit that left bad tets: that error, no union
-        bad_tets_out->clear();
-        return errors[i];
+      const std::vector<int>& member_bad = member_fits[i].bad_tets;
+      if (member_bad.empty()) {  // not a fit that left bad tets: that error, no union
+        bad.clear();
+        first = &errors[i];
+        break;
       }
       if (!first) first = &errors[i];
-      bad_tets_out->insert(bad_tets_out->end(), bad[i].begin(), bad[i].end());
+      bad.insert(bad.end(), member_bad.begin(), member_bad.end());
     }
-    std::sort(bad_tets_out->begin(), bad_tets_out->end());
-    bad_tets_out->erase(std::unique(bad_tets_out->begin(), bad_tets_out->end()),
-                        bad_tets_out->end());
+    std::sort(bad.begin(), bad.end());
+    bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
+    fits->fits = std::move(member_fits);
     if (first) return *first;
   }
   for (const absl::Status& e : errors) {

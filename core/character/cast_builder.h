@@ -14,15 +14,22 @@
 
 namespace aura {
 
+// What the pruning rounds of a family build (family_fit.h) give to BuildFamilyMembers and take
+// from it, per member in member order.
+struct MemberFits {
+  std::vector<Vertices> kept;       // in: BuildCharacterModel's `kept_fit` (none if empty)
+  std::vector<MemberAuraFit> fits;  // out: every member's aura fit, failed or not
+  // out, on failure: the union (sorted, no repeats) of the template tets the failing members'
+  // aura fits could not keep; empty if a member failed otherwise (the error is then that one).
+  std::vector<int> bad_tets;
+};
+
 // Builds every body of `members` against `family` in parallel (oneTBB), reporting one progress
 // line per finished member with its stage times. Fails on the first member that fails.
-// `times`, if given, receives each member's stage times in member order. `bad_tets`, if given:
-// on failure, the union (sorted, no repeats) of the template tets the failing members' aura
-// fits could not keep (BuildCharacterModel), and the error is the first of a member that
-// failed otherwise, if any (then *bad_tets is empty).
+// `times`, if given, receives each member's stage times in member order.
 absl::StatusOr<std::vector<CharacterModel>> BuildFamilyMembers(
     const FamilyTemplate& family, std::vector<Body> members, const ProgressFn& progress = nullptr,
-    std::vector<CharacterBuildTimes>* times = nullptr, std::vector<int>* bad_tets = nullptr);
+    std::vector<CharacterBuildTimes>* times = nullptr, MemberFits* fits = nullptr);
 
 struct BuiltFamily {
   std::shared_ptr<const FamilyTemplate> family;

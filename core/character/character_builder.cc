@@ -9,6 +9,7 @@
 #include "core/aura/body_parts.h"
 #include "core/aura/pose_sampler.h"
 #include "core/aura/template_aura.h"
+#include "core/geometry/tetrahedron.h"
 
 namespace aura {
 namespace {
@@ -105,7 +106,7 @@ std::shared_ptr<const FamilyTemplate> FamilyTemplateFromModel(const CharacterMod
 }
 
 absl::StatusOr<std::shared_ptr<const FamilyTemplate>> WithoutTemplateTets(
-    const FamilyTemplate& family, const std::vector<int>& tets) {
+    const FamilyTemplate& family, const std::vector<int>& tets, std::vector<int>* source_rows) {
   const auto start = std::chrono::steady_clock::now();
   auto out = std::make_shared<FamilyTemplate>();
   out->family = family.family;
@@ -113,7 +114,7 @@ absl::StatusOr<std::shared_ptr<const FamilyTemplate>> WithoutTemplateTets(
   out->model.body = family.model.body;
   out->model.family = family.model.family;
   out->model.aura_offset_m = family.model.aura_offset_m;
-  out->model.aura = WithoutTets(family.model.aura, tets);
+  out->model.aura = WithoutTets(family.model.aura, tets, source_rows);
   CharacterBuildTimes times;
   if (absl::Status s = CompleteTemplate(out.get(), &times); !s.ok()) return s;
   out->build_seconds = family.build_seconds + SecondsSince(start);
@@ -123,7 +124,7 @@ absl::StatusOr<std::shared_ptr<const FamilyTemplate>> WithoutTemplateTets(
 
 absl::StatusOr<CharacterModel> BuildCharacterModel(const FamilyTemplate& family, Body body,
                                                    CharacterBuildTimes* times_out,
-                                                   std::vector<int>* bad_tets) {
+                                                   MemberAuraFit* fit, const Vertices* kept_fit) {
   const auto start = std::chrono::steady_clock::now();
   const CharacterModel& tmpl = family.model;
   if (body.skin.V.rows() != tmpl.body.skin.V.rows() || body.skin.F != tmpl.body.skin.F) {
@@ -146,14 +147,27 @@ absl::StatusOr<CharacterModel> BuildCharacterModel(const FamilyTemplate& family,
 
   CharacterBuildTimes times;
   auto fit_start = std::chrono::steady_clock::now();
-  ArapReport report;
-  ArapOptions arap;
-  arap.min_tet_volume_m3 = family.min_tet_volume_m3;
-  if (std::string err = family.fitter->Fit(m.body.skin.V, arap, &m.aura.V, &report);
-      !err.empty()) {
-    if (bad_tets) *bad_tets = std::move(report.bad_tets);
-    return absl::InternalError(absl::StrCat(m.body.name, ": aura fit failed: ", err));
+  if (fit) *fit = MemberAuraFit{};
+  if (kept_fit && kept_fit->size() > 0) {
+    if (kept_fit->rows() != tmpl.aura.NumVertices() || kept_fit->cols() != 3 ||
+        kept_fit->topRows(m.aura.num_skin_vertices) != m.body.skin.V) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          m.body.name, ": the aura fit to keep has ", kept_fit->rows(), " rows, not the ",
+          tmpl.aura.NumVertices(), " of the template aura with this body's skin first"));
+    }
+    if (MinSignedVolume(*kept_fit, m.aura.T) > family.min_tet_volume_m3) m.aura.V = *kept_fit;
   }
+  if (m.aura.V.rows() == 0) {
+    ArapReport report;
+    ArapOptions arap;
+    arap.min_tet_volume_m3 = family.min_tet_volume_m3;
+    const std::string err = family.fitter->Fit(m.body.skin.V, arap, &m.aura.V, &report);
+    if (!err.empty()) {
+      if (fit) fit->V = std::move(m.aura.V), fit->bad_tets = std::move(report.bad_tets);
+      return absl::InternalError(absl::StrCat(m.body.name, ": aura fit failed: ", err));
+    }
+  }
+  if (fit) fit->V = m.aura.V;
   times.aura_fit_s = SecondsSince(fit_start);
   try {
     CompleteAura(&m, &tmpl.aura.vertex_part, &tmpl.aura.tet_part, &times);

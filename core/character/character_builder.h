@@ -44,17 +44,30 @@ absl::StatusOr<std::shared_ptr<const FamilyTemplate>> BuildFamilyTemplate(
 // the ARAP factorisation is redone, so new members can be built without rebuilding the aura.
 std::shared_ptr<const FamilyTemplate> FamilyTemplateFromModel(const CharacterModel& template_model);
 
+// A member's aura fit, as the family build carries it from one pruning round to the next
+// (family_fit.h).
+struct MemberAuraFit {
+  Vertices V;                 // the fitted aura vertices (#V x 3), also when the fit failed
+  std::vector<int> bad_tets;  // when it failed: the tets it left at or below the volume bound
+};
+
 // Builds one member: `body` must share the template's skin topology (same vertex count and
-// triangles) and skeleton; errors say what differs. When the aura fit fails, *bad_tets (if
-// given) receives the template tets it could not keep (ArapReport::bad_tets).
+// triangles) and skeleton; errors say what differs. *fit (if given) receives the aura fit,
+// failed or not. `kept_fit` (if given and not empty) is a fit of the same body made before tets
+// were pruned from the template, its rows renumbered to the pruned aura: when it keeps every
+// tet above the volume bound it is the member's aura as it is, with no new fit (a new fit
+// would find other folds near the removed tets); otherwise the fit runs as usual.
 absl::StatusOr<CharacterModel> BuildCharacterModel(const FamilyTemplate& family, Body body,
                                                    CharacterBuildTimes* times = nullptr,
-                                                   std::vector<int>* bad_tets = nullptr);
+                                                   MemberAuraFit* fit = nullptr,
+                                                   const Vertices* kept_fit = nullptr);
 
 // The family with `tets` (rows of the template aura's T) removed from its template aura
 // (aura_prune.h): the template character's weights, parts and cylinders are computed again on
-// the pruned mesh, and the ARAP factorisation redone.
+// the pruned mesh, and the ARAP factorisation redone. *source_rows (if given) receives, per
+// vertex of the pruned aura, its row in the family's aura.
 absl::StatusOr<std::shared_ptr<const FamilyTemplate>> WithoutTemplateTets(
-    const FamilyTemplate& family, const std::vector<int>& tets);
+    const FamilyTemplate& family, const std::vector<int>& tets,
+    std::vector<int>* source_rows = nullptr);
 
 }  // namespace aura

@@ -15,10 +15,11 @@ absl::StatusOr<BuiltFamily> BuildFamilyPruningGaps(std::shared_ptr<const FamilyT
   GapPruningReport report;
   report.region.setEmpty();
   const int original_tets = family->model.aura.NumTets() + family->model.aura.pruned_tets;
+  MemberFits fits;
   for (int round = 0;; ++round) {
-    std::vector<int> prune;
     absl::StatusOr<std::vector<CharacterModel>> models =
-        BuildFamilyMembers(*family, members, progress, nullptr, &prune);
+        BuildFamilyMembers(*family, members, progress, nullptr, &fits);
+    const std::vector<int>& prune = fits.bad_tets;
     if (models.ok()) {
       if (report_out) *report_out = report;
       return BuiltFamily{std::move(family), *std::move(models)};
@@ -65,15 +66,25 @@ absl::StatusOr<BuiltFamily> BuildFamilyPruningGaps(std::shared_ptr<const FamilyT
       progress(absl::StrFormat(
           "pruning round %d: %d tets in narrow skin gaps no single connectivity fits to every "
           "member (%d in all, %.2f%% of the template's), within x [%.3f, %.3f] y [%.3f, %.3f] "
-          "z [%.3f, %.3f] m; fitting again",
+          "z [%.3f, %.3f] m; keeping every member's fit of the rest",
           round + 1, prune.size(), report.pruned_tets, 100.0 * report.pruned_tets / original_tets,
           report.region.min().x(), report.region.max().x(), report.region.min().y(),
           report.region.max().y(), report.region.min().z(), report.region.max().z()));
     }
+    std::vector<int> source_rows;
     absl::StatusOr<std::shared_ptr<const FamilyTemplate>> pruned =
-        WithoutTemplateTets(*family, prune);
+        WithoutTemplateTets(*family, prune, &source_rows);
     if (!pruned.ok()) return pruned.status();
     family = *std::move(pruned);
+    // Every member's fit keeps all tets but the removed ones above the bound: it stays, in
+    // the pruned aura's rows. (Fitting again would fold other tets near the removed ones.)
+    fits.kept.assign(members.size(), Vertices());
+    for (size_t i = 0; i < members.size(); ++i) {
+      const Vertices& fitted = fits.fits[i].V;
+      Vertices& kept = fits.kept[i];
+      kept.resize(static_cast<Eigen::Index>(source_rows.size()), 3);
+      for (size_t r = 0; r < source_rows.size(); ++r) kept.row(r) = fitted.row(source_rows[r]);
+    }
   }
 }
 

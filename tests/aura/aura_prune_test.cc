@@ -64,7 +64,8 @@ TEST_F(AuraPruneTest, RemovesTheTetsAndTheFreeVerticesOnlyTheyUsed) {
   std::vector<int> removed = TetsNear(pole, 0.04);
   ASSERT_GT(removed.size(), 10u);
   removed.push_back(removed.front());  // repeats are allowed
-  const AuraMesh pruned = WithoutTets(*shell_, removed);
+  std::vector<int> source_rows;
+  const AuraMesh pruned = WithoutTets(*shell_, removed, &source_rows);
   const int count = static_cast<int>(removed.size()) - 1;
   EXPECT_EQ(pruned.NumTets(), shell_->NumTets() - count);
   EXPECT_EQ(pruned.pruned_tets, count);
@@ -85,6 +86,7 @@ TEST_F(AuraPruneTest, RemovesTheTetsAndTheFreeVerticesOnlyTheyUsed) {
     if (used[v]) old_of.push_back(v);
   }
   ASSERT_EQ(pruned.NumVertices(), static_cast<int>(old_of.size()));
+  EXPECT_EQ(source_rows, old_of);
   EXPECT_LT(pruned.NumVertices(), shell_->NumVertices());  // the pocket's interior points went
   EXPECT_EQ(pruned.num_skin_vertices, shell_->num_skin_vertices);
   for (int v = 0; v < pruned.NumVertices(); ++v) {

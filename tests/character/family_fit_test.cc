@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "core/aura/aura_prune.h"
+#include "core/aura/skin_face_tets.h"
 #include "core/character/character_codec.h"
 #include "core/character/character_summary.h"
 #include "core/geometry/tetrahedron.h"
@@ -49,9 +51,10 @@ TEST(FamilyFit, TheMakeHumanWomanFitsOnceTheToeGapsArePruned) {
   ASSERT_TRUE(f.family);
   const AuraMesh& original = f.family->model.aura;
   // Without pruning the woman's fit fails.
-  std::vector<int> bad;
-  const auto direct = BuildCharacterModel(*f.family, f.members[0], nullptr, &bad);
+  MemberAuraFit fit;
+  const auto direct = BuildCharacterModel(*f.family, f.members[0], nullptr, &fit);
   ASSERT_FALSE(direct.ok());
+  const std::vector<int>& bad = fit.bad_tets;
   ASSERT_FALSE(bad.empty());
   // Too small a budget: the fit's own error comes back.
   GapPruningOptions tight;
@@ -65,9 +68,10 @@ TEST(FamilyFit, TheMakeHumanWomanFitsOnceTheToeGapsArePruned) {
   ASSERT_TRUE(built.ok()) << built.status();
   std::printf("  pruned %d of %d tets in %d rounds, within y [%.3f, %.3f] m\n", report.pruned_tets,
               original.NumTets(), report.rounds, report.region.min().y(), report.region.max().y());
-  EXPECT_GE(report.rounds, 1);
-  EXPECT_GE(report.pruned_tets, static_cast<int>(bad.size()));
-  EXPECT_LE(report.pruned_tets, 0.03 * original.NumTets());
+  // One round: exactly the tets the woman's fit could not keep go, and her fit of the rest
+  // stays as it was (fitting the pruned mesh again would fold other tets beside them).
+  EXPECT_EQ(report.rounds, 1);
+  EXPECT_EQ(report.pruned_tets, static_cast<int>(bad.size()));
   const AuraMesh& pruned = built->family->model.aura;
   EXPECT_EQ(pruned.pruned_tets, report.pruned_tets);
   EXPECT_EQ(pruned.NumTets(), original.NumTets() - report.pruned_tets);
@@ -75,18 +79,35 @@ TEST(FamilyFit, TheMakeHumanWomanFitsOnceTheToeGapsArePruned) {
   const CharacterModel& woman = built->members[0];
   EXPECT_EQ(woman.aura.T, pruned.T);  // the members still correspond tet by tet
   EXPECT_EQ(woman.aura.pruned_tets, pruned.pruned_tets);
+  std::vector<int> source_rows;
+  EXPECT_EQ(WithoutTets(original, bad, &source_rows).T, pruned.T);
+  ASSERT_EQ(static_cast<int>(source_rows.size()), woman.aura.NumVertices());
+  for (int v = 0; v < woman.aura.NumVertices(); ++v) {
+    ASSERT_EQ(woman.aura.V.row(v), fit.V.row(source_rows[v])) << "vertex " << v;
+  }
   for (const CharacterModel* m : {&built->family->model, &woman}) {
     SCOPED_TRACE(m->body.name);
     EXPECT_EQ(ValidateAuraMesh(m->aura, m->body.skin, 1e-14), "");
     EXPECT_GT(MinSignedVolume(m->aura.V, m->aura.T), 1e-14);
   }
-  // What pruning gives up: the skin triangles of those gaps bound no tet; chord splitting and
-  // the global untangling keep them few (MakeHuman: 79 of 26756).
+  // What pruning gives up: the skin triangles of those gaps bound no tet; chord splitting, the
+  // global untangling and keeping the fits keep them few (MakeHuman: 17 of 26756), and all
+  // of them are between the toes (the soles are at y = 0).
   const CharacterSummary summary = Summarize(woman);
   std::printf("  %d of %d skin triangles bound no tet\n", summary.skin_triangles_without_tet,
               summary.skin_triangles);
   EXPECT_GT(summary.skin_triangles_without_tet, 0);
-  EXPECT_LT(summary.skin_triangles_without_tet, 0.005 * summary.skin_triangles);
+  EXPECT_LT(summary.skin_triangles_without_tet, 0.001 * summary.skin_triangles);
+  const std::vector<SkinFaceTet> face_tets = SkinFaceTets(woman.aura, woman.body.skin);
+  int uncovered = 0;
+  for (size_t f = 0; f < face_tets.size(); ++f) {
+    if (face_tets[f].tet >= 0) continue;
+    ++uncovered;
+    for (const TriMesh* skin : {&built->family->model.body.skin, &woman.body.skin}) {
+      for (int k = 0; k < 3; ++k) EXPECT_LT(skin->V(skin->F(f, k), 1), 0.03) << "triangle " << f;
+    }
+  }
+  EXPECT_EQ(uncovered, summary.skin_triangles_without_tet);
   // The count survives the asset file.
   const auto decoded = FromAssetProto(ToAssetProto(woman));
   ASSERT_TRUE(decoded.ok()) << decoded.status();

@@ -125,9 +125,9 @@ int RunFamily(const FamilyArgs& args) {
   if (!fitted.ok()) return Fail(fitted.status());
   if (pruning.pruned_tets > 0) {
     progress(
-        absl::StrFormat("removed %d tets from narrow skin gaps in %d rounds; every member "
+        absl::StrFormat("removed %d tets from narrow skin gaps in %d round%s; every member "
                         "fitted",
-                        pruning.pruned_tets, pruning.rounds));
+                        pruning.pruned_tets, pruning.rounds, pruning.rounds == 1 ? "" : "s"));
   }
   return SaveAndReport(*fitted, args.out_dir, args.json, args.summary_path, progress);
 }

@@ -1,0 +1,120 @@
+// A member's aura fit carried across a pruning round (character_builder.h): kept as it is when
+// it still holds every tet of the pruned template above the bound, fitted anew otherwise. On the
+// built-in template and average woman (the suite's built cast).
+#include <gtest/gtest.h>
+
+#include "core/aura/aura_prune.h"
+#include "core/character/character_builder.h"
+#include "core/character/character_codec.h"
+#include "core/geometry/tetrahedron.h"
+
+namespace aura {
+namespace {
+
+struct TemplateAndWoman {
+  std::shared_ptr<const FamilyTemplate> family;
+  Body woman;
+};
+
+const TemplateAndWoman& Shared() {
+  static const TemplateAndWoman shared = [] {
+    TemplateAndWoman out;
+    const std::string dir = AURA_TEST_CAST_DIR;
+    auto tmpl = LoadCharacterModel(dir + "/template_average_man.aura");
+    auto woman = LoadCharacterModel(dir + "/average_woman.aura");
+    EXPECT_TRUE(tmpl.ok()) << tmpl.status();
+    EXPECT_TRUE(woman.ok()) << woman.status();
+    if (!tmpl.ok() || !woman.ok()) return out;
+    out.family = FamilyTemplateFromModel(**tmpl);
+    out.woman = (*woman)->body;
+    return out;
+  }();
+  return shared;
+}
+
+// A pocket of tets at the skin: those with a vertex within radius_m of skin vertex `v`.
+std::vector<int> PocketAt(const AuraMesh& aura, int v, double radius_m) {
+  std::vector<int> tets;
+  for (int t = 0; t < aura.NumTets(); ++t) {
+    for (int k = 0; k < 4; ++k) {
+      if ((aura.V.row(aura.T(t, k)) - aura.V.row(v)).norm() < radius_m) {
+        tets.push_back(t);
+        break;
+      }
+    }
+  }
+  return tets;
+}
+
+Vertices Rows(const Vertices& V, const std::vector<int>& rows) {
+  Vertices out(static_cast<Eigen::Index>(rows.size()), 3);
+  for (size_t r = 0; r < rows.size(); ++r) out.row(r) = V.row(rows[r]);
+  return out;
+}
+
+TEST(MemberFit, AFitStillValidOnThePrunedTemplateIsKeptAsItIs) {
+  const TemplateAndWoman& s = Shared();
+  ASSERT_TRUE(s.family);
+  MemberAuraFit fit;
+  const auto whole = BuildCharacterModel(*s.family, s.woman, nullptr, &fit);
+  ASSERT_TRUE(whole.ok()) << whole.status();
+  EXPECT_EQ(fit.V, whole->aura.V);
+  EXPECT_TRUE(fit.bad_tets.empty());
+
+  const std::vector<int> pocket = PocketAt(s.family->model.aura, 0, 0.03);
+  ASSERT_GT(pocket.size(), 10u);
+  std::vector<int> rows;
+  const auto pruned = WithoutTemplateTets(*s.family, pocket, &rows);
+  ASSERT_TRUE(pruned.ok()) << pruned.status();
+  ASSERT_EQ(static_cast<int>(rows.size()), (*pruned)->model.aura.NumVertices());
+  const Vertices kept = Rows(fit.V, rows);
+
+  MemberAuraFit again;
+  const auto member = BuildCharacterModel(**pruned, s.woman, nullptr, &again, &kept);
+  ASSERT_TRUE(member.ok()) << member.status();
+  EXPECT_EQ(member->aura.V, kept);  // bit for bit: no new fit ran
+  EXPECT_EQ(member->aura.T, (*pruned)->model.aura.T);
+  EXPECT_EQ(member->aura.pruned_tets, static_cast<int>(pocket.size()));
+  EXPECT_EQ(again.V, kept);
+  // A fresh fit of the pruned template is a different (also valid) solution.
+  const auto fresh = BuildCharacterModel(**pruned, s.woman);
+  ASSERT_TRUE(fresh.ok()) << fresh.status();
+  EXPECT_NE(fresh->aura.V, kept);
+}
+
+TEST(MemberFit, AFitThatFoldsOnThePrunedTemplateIsFittedAnew) {
+  const TemplateAndWoman& s = Shared();
+  ASSERT_TRUE(s.family);
+  const auto whole = BuildCharacterModel(*s.family, s.woman);
+  ASSERT_TRUE(whole.ok()) << whole.status();
+  const AuraMesh& aura = s.family->model.aura;
+  // Fold one free vertex through the skin: its tets turn inside out.
+  Vertices folded = whole->aura.V;
+  const int v = aura.num_skin_vertices + 7;
+  const double depth_m = aura.rest_signed_distance[v];
+  folded.row(v) -= 3 * depth_m * (folded.row(v) - folded.row(0)).normalized();
+  ASSERT_LE(MinSignedVolume(folded, aura.T), 0);
+  const auto refit = BuildCharacterModel(*s.family, s.woman, nullptr, nullptr, &folded);
+  ASSERT_TRUE(refit.ok()) << refit.status();
+  EXPECT_EQ(refit->aura.V, whole->aura.V);  // the same deterministic fit as without it
+  EXPECT_GT(MinSignedVolume(refit->aura.V, refit->aura.T), s.family->min_tet_volume_m3);
+}
+
+TEST(MemberFit, AFitOfTheWrongShapeIsRefused) {
+  const TemplateAndWoman& s = Shared();
+  ASSERT_TRUE(s.family);
+  const Vertices short_by_one =
+      s.family->model.aura.V.topRows(s.family->model.aura.NumVertices() - 1);
+  const auto refused = BuildCharacterModel(*s.family, s.woman, nullptr, nullptr, &short_by_one);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(refused.status().message().find("rows"), std::string::npos) << refused.status();
+  // The template's own rest positions are not this body's skin.
+  const Vertices others_skin = s.family->model.aura.V;
+  const auto foreign = BuildCharacterModel(*s.family, s.woman, nullptr, nullptr, &others_skin);
+  ASSERT_FALSE(foreign.ok());
+  EXPECT_EQ(foreign.status().code(), absl::StatusCode::kInvalidArgument);
+}
+
+}  // namespace
+}  // namespace aura
