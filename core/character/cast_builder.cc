@@ -23,7 +23,7 @@ absl::StatusOr<std::vector<CharacterModel>> BuildFamilyMembers(
   std::vector<CharacterBuildTimes> all_times(members.size());
   std::vector<absl::Status> errors(members.size());
   std::vector<MemberAuraFit> member_fits(members.size());
-  const auto kept = [&](size_t i) -> const Vertices* {
+  const auto kept = [&](size_t i) -> const MemberAuraFit* {
     return fits && i < fits->kept.size() ? &fits->kept[i] : nullptr;
   };
   std::atomic<int> done{0};

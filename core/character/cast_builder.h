@@ -17,7 +17,7 @@ namespace aura {
 // What the pruning rounds of a family build (family_fit.h) give to BuildFamilyMembers and take
 // from it, per member in member order.
 struct MemberFits {
-  std::vector<Vertices> kept;       // in: BuildCharacterModel's `kept_fit` (none if empty)
+  std::vector<MemberAuraFit> kept;  // in: BuildCharacterModel's `kept_fit` (none if empty)
   std::vector<MemberAuraFit> fits;  // out: every member's aura fit, failed or not
   // out, on failure: the union (sorted, no repeats) of the template tets the failing members'
   // aura fits could not keep; empty if a member failed otherwise (the error is then that one).

@@ -124,7 +124,8 @@ absl::StatusOr<std::shared_ptr<const FamilyTemplate>> WithoutTemplateTets(
 
 absl::StatusOr<CharacterModel> BuildCharacterModel(const FamilyTemplate& family, Body body,
                                                    CharacterBuildTimes* times_out,
-                                                   MemberAuraFit* fit, const Vertices* kept_fit) {
+                                                   MemberAuraFit* fit,
+                                                   const MemberAuraFit* kept_fit) {
   const auto start = std::chrono::steady_clock::now();
   const CharacterModel& tmpl = family.model;
   if (body.skin.V.rows() != tmpl.body.skin.V.rows() || body.skin.F != tmpl.body.skin.F) {
@@ -148,14 +149,19 @@ absl::StatusOr<CharacterModel> BuildCharacterModel(const FamilyTemplate& family,
   CharacterBuildTimes times;
   auto fit_start = std::chrono::steady_clock::now();
   if (fit) *fit = MemberAuraFit{};
-  if (kept_fit && kept_fit->size() > 0) {
-    if (kept_fit->rows() != tmpl.aura.NumVertices() || kept_fit->cols() != 3 ||
-        kept_fit->topRows(m.aura.num_skin_vertices) != m.body.skin.V) {
+  double kept_seconds = 0;
+  if (kept_fit && kept_fit->V.size() > 0) {
+    const Vertices& kept = kept_fit->V;
+    if (kept.rows() != tmpl.aura.NumVertices() || kept.cols() != 3 ||
+        kept.topRows(m.aura.num_skin_vertices) != m.body.skin.V) {
       return absl::InvalidArgumentError(absl::StrCat(
-          m.body.name, ": the aura fit to keep has ", kept_fit->rows(), " rows, not the ",
+          m.body.name, ": the aura fit to keep has ", kept.rows(), " rows, not the ",
           tmpl.aura.NumVertices(), " of the template aura with this body's skin first"));
     }
-    if (MinSignedVolume(*kept_fit, m.aura.T) > family.min_tet_volume_m3) m.aura.V = *kept_fit;
+    if (MinSignedVolume(kept, m.aura.T) > family.min_tet_volume_m3) {
+      m.aura.V = kept;
+      kept_seconds = kept_fit->seconds;
+    }
   }
   if (m.aura.V.rows() == 0) {
     ArapReport report;
@@ -163,18 +169,22 @@ absl::StatusOr<CharacterModel> BuildCharacterModel(const FamilyTemplate& family,
     arap.min_tet_volume_m3 = family.min_tet_volume_m3;
     const std::string err = family.fitter->Fit(m.body.skin.V, arap, &m.aura.V, &report);
     if (!err.empty()) {
-      if (fit) fit->V = std::move(m.aura.V), fit->bad_tets = std::move(report.bad_tets);
+      if (fit) {
+        fit->V = std::move(m.aura.V);
+        fit->bad_tets = std::move(report.bad_tets);
+        fit->seconds = SecondsSince(fit_start);
+      }
       return absl::InternalError(absl::StrCat(m.body.name, ": aura fit failed: ", err));
     }
   }
-  if (fit) fit->V = m.aura.V;
-  times.aura_fit_s = SecondsSince(fit_start);
+  times.aura_fit_s = kept_seconds + SecondsSince(fit_start);
+  if (fit) fit->V = m.aura.V, fit->seconds = times.aura_fit_s;
   try {
     CompleteAura(&m, &tmpl.aura.vertex_part, &tmpl.aura.tet_part, &times);
   } catch (const std::exception& e) {
     return absl::InternalError(absl::StrCat(m.body.name, ": ", e.what()));
   }
-  times.total_s = SecondsSince(start);
+  times.total_s = kept_seconds + SecondsSince(start);
   m.build_seconds = times.total_s;
   if (times_out) *times_out = times;
   return m;

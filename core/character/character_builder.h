@@ -49,18 +49,20 @@ std::shared_ptr<const FamilyTemplate> FamilyTemplateFromModel(const CharacterMod
 struct MemberAuraFit {
   Vertices V;                 // the fitted aura vertices (#V x 3), also when the fit failed
   std::vector<int> bad_tets;  // when it failed: the tets it left at or below the volume bound
+  double seconds = 0;         // the fit's time
 };
 
 // Builds one member: `body` must share the template's skin topology (same vertex count and
 // triangles) and skeleton; errors say what differs. *fit (if given) receives the aura fit,
-// failed or not. `kept_fit` (if given and not empty) is a fit of the same body made before tets
-// were pruned from the template, its rows renumbered to the pruned aura: when it keeps every
-// tet above the volume bound it is the member's aura as it is, with no new fit (a new fit
-// would find other folds near the removed tets); otherwise the fit runs as usual.
+// failed or not. `kept_fit` (if given and its V not empty) is a fit of the same body made
+// before tets were pruned from the template, V renumbered to the pruned aura: when it keeps
+// every tet above the volume bound it is the member's aura as it is, with no new fit (a new
+// fit would find other folds near the removed tets), and its seconds count as the fit's;
+// otherwise the fit runs as usual.
 absl::StatusOr<CharacterModel> BuildCharacterModel(const FamilyTemplate& family, Body body,
                                                    CharacterBuildTimes* times = nullptr,
                                                    MemberAuraFit* fit = nullptr,
-                                                   const Vertices* kept_fit = nullptr);
+                                                   const MemberAuraFit* kept_fit = nullptr);
 
 // The family with `tets` (rows of the template aura's T) removed from its template aura
 // (aura_prune.h): the template character's weights, parts and cylinders are computed again on

@@ -78,12 +78,13 @@ absl::StatusOr<BuiltFamily> BuildFamilyPruningGaps(std::shared_ptr<const FamilyT
     family = *std::move(pruned);
     // Every member's fit keeps all tets but the removed ones above the bound: it stays, in
     // the pruned aura's rows. (Fitting again would fold other tets near the removed ones.)
-    fits.kept.assign(members.size(), Vertices());
+    fits.kept.assign(members.size(), MemberAuraFit{});
     for (size_t i = 0; i < members.size(); ++i) {
-      const Vertices& fitted = fits.fits[i].V;
-      Vertices& kept = fits.kept[i];
-      kept.resize(static_cast<Eigen::Index>(source_rows.size()), 3);
-      for (size_t r = 0; r < source_rows.size(); ++r) kept.row(r) = fitted.row(source_rows[r]);
+      const MemberAuraFit& fitted = fits.fits[i];
+      MemberAuraFit& kept = fits.kept[i];
+      kept.seconds = fitted.seconds;
+      kept.V.resize(static_cast<Eigen::Index>(source_rows.size()), 3);
+      for (size_t r = 0; r < source_rows.size(); ++r) kept.V.row(r) = fitted.V.row(source_rows[r]);
     }
   }
 }

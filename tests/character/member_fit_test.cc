@@ -67,19 +67,24 @@ TEST(MemberFit, AFitStillValidOnThePrunedTemplateIsKeptAsItIs) {
   const auto pruned = WithoutTemplateTets(*s.family, pocket, &rows);
   ASSERT_TRUE(pruned.ok()) << pruned.status();
   ASSERT_EQ(static_cast<int>(rows.size()), (*pruned)->model.aura.NumVertices());
-  const Vertices kept = Rows(fit.V, rows);
+  MemberAuraFit kept;
+  kept.V = Rows(fit.V, rows);
+  kept.seconds = fit.seconds;
+  EXPECT_GT(kept.seconds, 0);
 
   MemberAuraFit again;
   const auto member = BuildCharacterModel(**pruned, s.woman, nullptr, &again, &kept);
   ASSERT_TRUE(member.ok()) << member.status();
-  EXPECT_EQ(member->aura.V, kept);  // bit for bit: no new fit ran
+  EXPECT_EQ(member->aura.V, kept.V);  // bit for bit: no new fit ran
   EXPECT_EQ(member->aura.T, (*pruned)->model.aura.T);
   EXPECT_EQ(member->aura.pruned_tets, static_cast<int>(pocket.size()));
-  EXPECT_EQ(again.V, kept);
+  EXPECT_EQ(again.V, kept.V);
+  EXPECT_GE(again.seconds, kept.seconds);  // the kept fit's time still counts
+  EXPECT_GE(member->build_seconds, kept.seconds);
   // A fresh fit of the pruned template is a different (also valid) solution.
   const auto fresh = BuildCharacterModel(**pruned, s.woman);
   ASSERT_TRUE(fresh.ok()) << fresh.status();
-  EXPECT_NE(fresh->aura.V, kept);
+  EXPECT_NE(fresh->aura.V, kept.V);
 }
 
 TEST(MemberFit, AFitThatFoldsOnThePrunedTemplateIsFittedAnew) {
@@ -89,11 +94,12 @@ TEST(MemberFit, AFitThatFoldsOnThePrunedTemplateIsFittedAnew) {
   ASSERT_TRUE(whole.ok()) << whole.status();
   const AuraMesh& aura = s.family->model.aura;
   // Fold one free vertex through the skin: its tets turn inside out.
-  Vertices folded = whole->aura.V;
+  MemberAuraFit folded;
+  folded.V = whole->aura.V;
   const int v = aura.num_skin_vertices + 7;
   const double depth_m = aura.rest_signed_distance[v];
-  folded.row(v) -= 3 * depth_m * (folded.row(v) - folded.row(0)).normalized();
-  ASSERT_LE(MinSignedVolume(folded, aura.T), 0);
+  folded.V.row(v) -= 3 * depth_m * (folded.V.row(v) - folded.V.row(0)).normalized();
+  ASSERT_LE(MinSignedVolume(folded.V, aura.T), 0);
   const auto refit = BuildCharacterModel(*s.family, s.woman, nullptr, nullptr, &folded);
   ASSERT_TRUE(refit.ok()) << refit.status();
   EXPECT_EQ(refit->aura.V, whole->aura.V);  // the same deterministic fit as without it
@@ -103,14 +109,15 @@ TEST(MemberFit, AFitThatFoldsOnThePrunedTemplateIsFittedAnew) {
 TEST(MemberFit, AFitOfTheWrongShapeIsRefused) {
   const TemplateAndWoman& s = Shared();
   ASSERT_TRUE(s.family);
-  const Vertices short_by_one =
-      s.family->model.aura.V.topRows(s.family->model.aura.NumVertices() - 1);
+  MemberAuraFit short_by_one;
+  short_by_one.V = s.family->model.aura.V.topRows(s.family->model.aura.NumVertices() - 1);
   const auto refused = BuildCharacterModel(*s.family, s.woman, nullptr, nullptr, &short_by_one);
   ASSERT_FALSE(refused.ok());
   EXPECT_EQ(refused.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_NE(refused.status().message().find("rows"), std::string::npos) << refused.status();
   // The template's own rest positions are not this body's skin.
-  const Vertices others_skin = s.family->model.aura.V;
+  MemberAuraFit others_skin;
+  others_skin.V = s.family->model.aura.V;
   const auto foreign = BuildCharacterModel(*s.family, s.woman, nullptr, nullptr, &others_skin);
   ASSERT_FALSE(foreign.ok());
   EXPECT_EQ(foreign.status().code(), absl::StatusCode::kInvalidArgument);
