@@ -225,16 +225,35 @@ std::string ArapFitter::Fit(const Vertices& skin, const ArapOptions& options, Ve
   x.topRows(num_fixed_) = skin;
   const Eigen::MatrixXd u_s = skin - rest_.topRows(num_fixed_);
   x.bottomRows(nf) = rest_.bottomRows(nf) - solver_->solve(K_fs_ * u_s);
-  Eigen::VectorXd w = Eigen::VectorXd::Ones(T_.rows());
-  rep.iterations = Iterate(*solver_, K_fs_, w, options, options.max_iterations, &x,
-                           &rep.last_step_m);
+  rep.iterations = Iterate(*solver_, K_fs_, Eigen::VectorXd::Ones(T_.rows()), options,
+                           options.max_iterations, &x, &rep.last_step_m);
+  return Finish(options, /*repair=*/false, start, &x, &rep, report);
+}
 
+std::string ArapFitter::Repair(const ArapOptions& options, Vertices* x, ArapReport* report) const {
+  const auto start = std::chrono::steady_clock::now();
+  if (x->rows() != num_vertices())
+    return "FitAura: the fit to repair has " + std::to_string(x->rows()) + " vertices, the " +
+           "template aura " + std::to_string(num_vertices());
+  ArapReport rep;
+  return Finish(options, /*repair=*/true, start, x, &rep, report);
+}
+
+std::string ArapFitter::Finish(const ArapOptions& options, bool repair,
+                               std::chrono::steady_clock::time_point start, Vertices* x_ptr,
+                               ArapReport* rep_ptr, ArapReport* report) const {
+  Vertices& x = *x_ptr;
+  ArapReport& rep = *rep_ptr;
+  const int nf = num_vertices() - num_fixed_;
+  Eigen::VectorXd w = Eigen::VectorXd::Ones(T_.rows());
   auto min_volume = [&](std::vector<int>* bad) {
     double m = std::numeric_limits<double>::infinity();
     for (int t = 0; t < T_.rows(); ++t) {
       const double v = SignedVolumeOf(x, T_, t);
       m = std::min(m, v);
-      if (bad && (v < options.min_tet_volume_m3 || v < 0.05 * grads_.volumes[t]))
+      // After ARAP iterations the nearly collapsed tets are worked on too; a repair keeps all
+      // but the folded ones as they are.
+      if (bad && (v <= options.min_tet_volume_m3 || (!repair && v < 0.05 * grads_.volumes[t])))
         bad->push_back(t);
     }
     return m;
@@ -251,7 +270,7 @@ std::string ArapFitter::Fit(const Vertices& skin, const ArapOptions& options, Ve
   untangle();
   // Fallback 2: stiffen the tets that (nearly) collapsed and those around them, so the
   // rotation fit of the neighbourhood keeps them open, iterate again, untangle again.
-  while (rep.min_signed_volume_m3 <= options.min_tet_volume_m3 &&
+  while (!repair && rep.min_signed_volume_m3 <= options.min_tet_volume_m3 &&
          rep.repair_rounds < options.max_repair_rounds) {
     ++rep.repair_rounds;
     std::vector<char> near(num_vertices(), 0);

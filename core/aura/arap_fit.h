@@ -5,6 +5,7 @@
 // minimised by local (polar decomposition) / global (one prefactored sparse solve) steps.
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,10 +65,21 @@ class ArapFitter {
   std::string Fit(const Vertices& character_skin, const ArapOptions& options, Vertices* out,
                   ArapReport* report = nullptr) const;
 
+  // Continues a fit from *x (#V x 3, its skin rows kept as they are), e.g. a fit of the same
+  // skin made before tets were removed from the template, rows renumbered: only the untangling
+  // fallbacks run, on the tets at or below the volume bound (no ARAP iterations, which would
+  // undo the fit, and no stiffening). Returns and reports as Fit.
+  std::string Repair(const ArapOptions& options, Vertices* x, ArapReport* report = nullptr) const;
+
   int num_vertices() const { return static_cast<int>(rest_.rows()); }
   int num_skin_vertices() const { return num_fixed_; }
 
  private:
+  // After the ARAP iterations: the fallbacks, the report (*rep, copied to *report) and the
+  // failure message. A `repair` works on the folded tets only and does not stiffen.
+  std::string Finish(const ArapOptions& options, bool repair,
+                     std::chrono::steady_clock::time_point start, Vertices* x, ArapReport* rep,
+                     ArapReport* report) const;
   // Runs local/global iterations from *x with the factor `solver` of K_ff (weighted by w).
   int Iterate(const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& solver,
               const Eigen::SparseMatrix<double>& K_fs, const Eigen::VectorXd& w,

@@ -1,5 +1,9 @@
 #include "core/aura/aura_prune.h"
 
+#include <algorithm>
+
+#include "core/aura/skin_face_tets.h"
+
 namespace aura {
 
 AuraMesh WithoutTets(const AuraMesh& aura, const std::vector<int>& tets,
@@ -53,6 +57,41 @@ AuraMesh WithoutTets(const AuraMesh& aura, const std::vector<int>& tets,
   for (size_t i = 0; i < outer.size(); ++i) {
     for (int k = 0; k < 3; ++k) out.outer_faces(i, k) = new_index[aura.outer_faces(outer[i], k)];
   }
+  return out;
+}
+
+std::vector<int> TetsToPruneFor(const AuraMesh& aura, const TriMesh& skin,
+                                const std::vector<int>& bad, int* on_skin_faces) {
+  std::vector<char> skin_face(aura.NumTets(), 0);
+  std::vector<int> apex(aura.NumTets(), -1);
+  for (const SkinFaceTet& f : SkinFaceTets(aura, skin)) {
+    if (f.tet < 0) continue;
+    skin_face[f.tet] = 1;
+    apex[f.tet] = aura.T(f.tet, f.apex);
+  }
+  std::vector<std::vector<int>> vertex_tets(aura.NumVertices());
+  for (int t = 0; t < aura.NumTets(); ++t) {
+    for (int k = 0; k < 4; ++k) vertex_tets[aura.T(t, k)].push_back(t);
+  }
+  std::vector<int> out;
+  int on_faces = 0;
+  for (int t : bad) {
+    if (!skin_face[t]) {
+      out.push_back(t);
+      continue;
+    }
+    ++on_faces;
+    bool freed = false;
+    if (const int v = apex[t]; v >= aura.num_skin_vertices) {
+      for (int u : vertex_tets[v]) {
+        if (!skin_face[u]) out.push_back(u), freed = true;
+      }
+    }
+    if (!freed) out.push_back(t);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  if (on_skin_faces) *on_skin_faces = on_faces;
   return out;
 }
 

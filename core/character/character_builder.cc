@@ -150,6 +150,10 @@ absl::StatusOr<CharacterModel> BuildCharacterModel(const FamilyTemplate& family,
   auto fit_start = std::chrono::steady_clock::now();
   if (fit) *fit = MemberAuraFit{};
   double kept_seconds = 0;
+  ArapOptions arap;
+  arap.min_tet_volume_m3 = family.min_tet_volume_m3;
+  ArapReport report;
+  std::string err;
   if (kept_fit && kept_fit->V.size() > 0) {
     const Vertices& kept = kept_fit->V;
     if (kept.rows() != tmpl.aura.NumVertices() || kept.cols() != 3 ||
@@ -158,24 +162,21 @@ absl::StatusOr<CharacterModel> BuildCharacterModel(const FamilyTemplate& family,
           m.body.name, ": the aura fit to keep has ", kept.rows(), " rows, not the ",
           tmpl.aura.NumVertices(), " of the template aura with this body's skin first"));
     }
-    if (MinSignedVolume(kept, m.aura.T) > family.min_tet_volume_m3) {
-      m.aura.V = kept;
-      kept_seconds = kept_fit->seconds;
+    m.aura.V = kept;
+    kept_seconds = kept_fit->seconds;
+    if (MinSignedVolume(kept, m.aura.T) <= family.min_tet_volume_m3) {
+      err = family.fitter->Repair(arap, &m.aura.V, &report);
     }
+  } else {
+    err = family.fitter->Fit(m.body.skin.V, arap, &m.aura.V, &report);
   }
-  if (m.aura.V.rows() == 0) {
-    ArapReport report;
-    ArapOptions arap;
-    arap.min_tet_volume_m3 = family.min_tet_volume_m3;
-    const std::string err = family.fitter->Fit(m.body.skin.V, arap, &m.aura.V, &report);
-    if (!err.empty()) {
-      if (fit) {
-        fit->V = std::move(m.aura.V);
-        fit->bad_tets = std::move(report.bad_tets);
-        fit->seconds = SecondsSince(fit_start);
-      }
-      return absl::InternalError(absl::StrCat(m.body.name, ": aura fit failed: ", err));
+  if (!err.empty()) {
+    if (fit) {
+      fit->V = std::move(m.aura.V);
+      fit->bad_tets = std::move(report.bad_tets);
+      fit->seconds = kept_seconds + SecondsSince(fit_start);
     }
+    return absl::InternalError(absl::StrCat(m.body.name, ": aura fit failed: ", err));
   }
   times.aura_fit_s = kept_seconds + SecondsSince(fit_start);
   if (fit) fit->V = m.aura.V, fit->seconds = times.aura_fit_s;

@@ -55,10 +55,10 @@ struct MemberAuraFit {
 // Builds one member: `body` must share the template's skin topology (same vertex count and
 // triangles) and skeleton; errors say what differs. *fit (if given) receives the aura fit,
 // failed or not. `kept_fit` (if given and its V not empty) is a fit of the same body made
-// before tets were pruned from the template, V renumbered to the pruned aura: when it keeps
-// every tet above the volume bound it is the member's aura as it is, with no new fit (a new
-// fit would find other folds near the removed tets), and its seconds count as the fit's;
-// otherwise the fit runs as usual.
+// before tets were pruned from the template, V renumbered to the pruned aura, and no new fit
+// is made (a new fit would fold other tets next to the removed ones): when it keeps every tet
+// above the volume bound it is the member's aura as it is, otherwise it is untangled from
+// there (ArapFitter::Repair); its seconds count as the fit's.
 absl::StatusOr<CharacterModel> BuildCharacterModel(const FamilyTemplate& family, Body body,
                                                    CharacterBuildTimes* times = nullptr,
                                                    MemberAuraFit* fit = nullptr,

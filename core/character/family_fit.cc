@@ -4,6 +4,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "core/aura/aura_prune.h"
 
 namespace aura {
 
@@ -19,13 +20,13 @@ absl::StatusOr<BuiltFamily> BuildFamilyPruningGaps(std::shared_ptr<const FamilyT
   for (int round = 0;; ++round) {
     absl::StatusOr<std::vector<CharacterModel>> models =
         BuildFamilyMembers(*family, members, progress, nullptr, &fits);
-    const std::vector<int>& prune = fits.bad_tets;
+    const std::vector<int>& bad = fits.bad_tets;
     if (models.ok()) {
       if (report_out) *report_out = report;
       return BuiltFamily{std::move(family), *std::move(models)};
     }
     const absl::Status error = models.status();
-    if (prune.empty()) return error;  // not a fit that left bad tets
+    if (bad.empty()) return error;  // not a fit that left bad tets
     // Only narrow gaps may go, only so much, only so often: otherwise the members are too far
     // from the template, and the fit's error says where.
     const AuraMesh& aura = family->model.aura;
@@ -35,7 +36,7 @@ absl::StatusOr<BuiltFamily> BuildFamilyPruningGaps(std::shared_ptr<const FamilyT
     };
     double farthest_m = 0;
     int far_tets = 0;
-    for (int t : prune) {
+    for (int t : bad) {
       double nearest_m = aura.rest_signed_distance[aura.T(t, 0)];
       for (int k = 1; k < 4; ++k) {
         nearest_m = std::min(nearest_m, aura.rest_signed_distance[aura.T(t, k)]);
@@ -46,14 +47,17 @@ absl::StatusOr<BuiltFamily> BuildFamilyPruningGaps(std::shared_ptr<const FamilyT
     if (far_tets > 0) {
       return refuse(absl::StrFormat(
           "%d of the %d bad tets have no vertex within %.1f mm of the skin (one is %.1f mm away)",
-          far_tets, prune.size(), 1e3 * options.max_skin_distance_m, 1e3 * farthest_m));
+          far_tets, bad.size(), 1e3 * options.max_skin_distance_m, 1e3 * farthest_m));
     }
+    int on_skin_faces = 0;
+    const std::vector<int> prune =
+        TetsToPruneFor(aura, family->model.body.skin, bad, &on_skin_faces);
     if (round == options.max_rounds) {
       return refuse(absl::StrCat("still bad tets after ", round, " rounds"));
     }
     if (report.pruned_tets + static_cast<int>(prune.size()) >
         options.max_pruned_fraction * original_tets) {
-      return refuse(absl::StrFormat("%d bad tets, over %.1f%% of the template's",
+      return refuse(absl::StrFormat("%d tets to remove, over %.1f%% of the template's",
                                     report.pruned_tets + static_cast<int>(prune.size()),
                                     100 * options.max_pruned_fraction));
     }
@@ -64,12 +68,14 @@ absl::StatusOr<BuiltFamily> BuildFamilyPruningGaps(std::shared_ptr<const FamilyT
     report.rounds = round + 1;
     if (progress) {
       progress(absl::StrFormat(
-          "pruning round %d: %d tets in narrow skin gaps no single connectivity fits to every "
-          "member (%d in all, %.2f%% of the template's), within x [%.3f, %.3f] y [%.3f, %.3f] "
-          "z [%.3f, %.3f] m; keeping every member's fit of the rest",
-          round + 1, prune.size(), report.pruned_tets, 100.0 * report.pruned_tets / original_tets,
-          report.region.min().x(), report.region.max().x(), report.region.min().y(),
-          report.region.max().y(), report.region.min().z(), report.region.max().z()));
+          "pruning round %d: %d tets in narrow skin gaps fold in a member's fit (%d on a skin "
+          "face); removing %d, most holding no skin face (%d in all, %.2f%% of the template's), "
+          "within x [%.3f, %.3f] y [%.3f, %.3f] z [%.3f, %.3f] m; keeping every member's fit of "
+          "the rest",
+          round + 1, bad.size(), on_skin_faces, prune.size(), report.pruned_tets,
+          100.0 * report.pruned_tets / original_tets, report.region.min().x(),
+          report.region.max().x(), report.region.min().y(), report.region.max().y(),
+          report.region.min().z(), report.region.max().z()));
     }
     std::vector<int> source_rows;
     absl::StatusOr<std::shared_ptr<const FamilyTemplate>> pruned =

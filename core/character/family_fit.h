@@ -4,11 +4,13 @@
 //
 // Round by round: every member is built against the template; if some member's aura fit leaves
 // bad tets, and all of them touch narrow gaps (a vertex within max_skin_distance_m of the skin
-// at rest) and together stay under max_pruned_fraction of the template's tets, they are
-// removed from the template and every member is built again, keeping its aura fit of the round
-// before: that fit holds every remaining tet above the bound, so the next round fits nothing
-// anew (a new fit of the pruned mesh would fold other tets next to the removed ones, and
-// pruning those would cascade). Anything else is the fit's own error, unchanged.
+// at rest), tets are removed for them (TetsToPruneFor: the bad ones that hold no skin face, and
+// instead of a bad skin-face tet the tets around its free apex that hold none, so that the
+// skin stays covered), within max_pruned_fraction of the template's tets. Then every member is
+// built again from its aura fit of the round before, kept where it holds and untangled where it
+// still folds (ArapFitter::Repair), never fitted anew (a new fit of the pruned mesh would fold
+// other tets next to the removed ones, and pruning those would cascade). Anything else is the
+// fit's own error, unchanged.
 #pragma once
 
 #include <memory>
@@ -26,7 +28,7 @@ struct GapPruningOptions {
   // skin means the members differ too much, and the build fails.
   double max_skin_distance_m = 0.005;
   // At most this fraction of the template's tets may go (the MakeHuman woman against the man:
-  // 0.10%).
+  // 0.49%).
   double max_pruned_fraction = 0.03;
 };
 

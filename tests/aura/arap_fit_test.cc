@@ -110,5 +110,40 @@ TEST_F(ArapFitTest, CollapsedSkinIsReportedNotReturned) {
   }
 }
 
+TEST_F(ArapFitTest, RepairOpensAFoldWithoutRefittingTheRest) {
+  const ArapFitter fitter(*shell_);
+  const int ns = shell_->num_skin_vertices;
+  Vertices fitted;
+  ASSERT_EQ(fitter.Fit(1.1 * shell_->V.topRows(ns), {}, &fitted), "");
+  // A valid fit comes back as it is.
+  Vertices same = fitted;
+  ArapReport report;
+  ASSERT_EQ(fitter.Repair({}, &same, &report), "");
+  EXPECT_EQ(same, fitted);
+  EXPECT_EQ(report.iterations, 0);
+  // One free vertex pushed through the skin folds its tets; Repair opens them by moving free
+  // vertices near it only, and never a skin vertex.
+  Vertices folded = fitted;
+  const int v = ns + 5;
+  folded.row(v) *= 0.2 / folded.row(v).norm() * 0.9;  // inside the skin sphere
+  ASSERT_LE(MinSignedVolume(folded, shell_->T), 0);
+  Vertices repaired = folded;
+  ASSERT_EQ(fitter.Repair({}, &repaired, &report), "");
+  EXPECT_EQ(report.iterations, 0);  // no ARAP iteration ran
+  EXPECT_GT(MinSignedVolume(repaired, shell_->T), ArapOptions{}.min_tet_volume_m3);
+  EXPECT_TRUE(repaired.topRows(ns) == folded.topRows(ns));
+  int moved = 0;
+  for (int u = ns; u < repaired.rows(); ++u) {
+    if (repaired.row(u) == folded.row(u)) continue;
+    ++moved;
+    EXPECT_LT((folded.row(u) - folded.row(v)).norm(), 0.15) << "vertex " << u;
+  }
+  EXPECT_GT(moved, 0);
+  EXPECT_LT(moved, (repaired.rows() - ns) / 4);
+  // Wrong shape: an error, not a crash.
+  Vertices short_by_one = fitted.topRows(fitted.rows() - 1);
+  EXPECT_NE(fitter.Repair({}, &short_by_one), "");
+}
+
 }  // namespace
 }  // namespace aura

@@ -126,6 +126,46 @@ TEST_F(AuraPruneTest, SkinFacesOfThePocketBoundNoTet) {
   EXPECT_GT(without, 0);
 }
 
+TEST_F(AuraPruneTest, AFoldedSkinFaceTetKeepsItsFaceAndGivesUpTheTetsAroundItsApex) {
+  const int ns = shell_->num_skin_vertices;
+  const std::vector<SkinFaceTet> faces = SkinFaceTets(*shell_, *skin_);
+  std::vector<char> on_face(shell_->NumTets(), 0);
+  for (const SkinFaceTet& f : faces) on_face[f.tet] = 1;
+  // A skin-face tet with a free apex that also has tets holding no skin face.
+  int face = -1;
+  std::vector<int> around;
+  for (size_t f = 0; f < faces.size() && face < 0; ++f) {
+    const int v = shell_->T(faces[f].tet, faces[f].apex);
+    if (v < ns) continue;
+    around.clear();
+    for (int t = 0; t < shell_->NumTets(); ++t) {
+      const auto row = shell_->T.row(t);
+      if (!on_face[t] && (row.array() == v).any()) around.push_back(t);
+    }
+    if (!around.empty()) face = static_cast<int>(f);
+  }
+  ASSERT_GE(face, 0);
+  const int folded = faces[face].tet;
+  int on_skin_faces = -1;
+  EXPECT_EQ(TetsToPruneFor(*shell_, *skin_, {folded}, &on_skin_faces), around);
+  EXPECT_EQ(on_skin_faces, 1);
+
+  // Once they are gone the face still bounds its tet, and the apex is held by skin-face tets
+  // only: the next time that tet folds, it goes itself.
+  const AuraMesh pruned = WithoutTets(*shell_, around);
+  const std::vector<SkinFaceTet> after = SkinFaceTets(pruned, *skin_);
+  ASSERT_GE(after[face].tet, 0);
+  EXPECT_EQ(TetsToPruneFor(pruned, *skin_, {after[face].tet}, &on_skin_faces),
+            std::vector<int>{after[face].tet});
+  EXPECT_EQ(on_skin_faces, 1);
+
+  // A folded tet that holds no skin face goes, alone; repeats count once.
+  const int inner = around.front();
+  EXPECT_EQ(TetsToPruneFor(*shell_, *skin_, {inner, inner}, &on_skin_faces),
+            std::vector<int>{inner});
+  EXPECT_EQ(on_skin_faces, 0);
+}
+
 TEST_F(AuraPruneTest, APrunedShellStillFitsAScaledSkin) {
   const AuraMesh pruned = WithoutTets(*shell_, TetsNear(Eigen::Vector3d(0.2, 0, 0), 0.05));
   const ArapFitter fitter(pruned);

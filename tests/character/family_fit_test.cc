@@ -68,10 +68,14 @@ TEST(FamilyFit, TheMakeHumanWomanFitsOnceTheToeGapsArePruned) {
   ASSERT_TRUE(built.ok()) << built.status();
   std::printf("  pruned %d of %d tets in %d rounds, within y [%.3f, %.3f] m\n", report.pruned_tets,
               original.NumTets(), report.rounds, report.region.min().y(), report.region.max().y());
-  // One round: exactly the tets the woman's fit could not keep go, and her fit of the rest
-  // stays as it was (fitting the pruned mesh again would fold other tets beside them).
+  // One round: the tets the woman's fit folded that hold no skin face go, and so do the tets
+  // holding no skin face around the free apex of each folded skin-face tet; her fit of the rest
+  // is kept and untangled where it still folds (fitting the pruned mesh again would fold other
+  // tets beside the removed ones).
   EXPECT_EQ(report.rounds, 1);
-  EXPECT_EQ(report.pruned_tets, static_cast<int>(bad.size()));
+  const std::vector<int> removed = TetsToPruneFor(original, f.family->model.body.skin, bad);
+  EXPECT_EQ(report.pruned_tets, static_cast<int>(removed.size()));
+  EXPECT_LE(report.pruned_tets, 0.03 * original.NumTets());
   const AuraMesh& pruned = built->family->model.aura;
   EXPECT_EQ(pruned.pruned_tets, report.pruned_tets);
   EXPECT_EQ(pruned.NumTets(), original.NumTets() - report.pruned_tets);
@@ -80,34 +84,28 @@ TEST(FamilyFit, TheMakeHumanWomanFitsOnceTheToeGapsArePruned) {
   EXPECT_EQ(woman.aura.T, pruned.T);  // the members still correspond tet by tet
   EXPECT_EQ(woman.aura.pruned_tets, pruned.pruned_tets);
   std::vector<int> source_rows;
-  EXPECT_EQ(WithoutTets(original, bad, &source_rows).T, pruned.T);
+  EXPECT_EQ(WithoutTets(original, removed, &source_rows).T, pruned.T);
   ASSERT_EQ(static_cast<int>(source_rows.size()), woman.aura.NumVertices());
+  int moved = 0;
   for (int v = 0; v < woman.aura.NumVertices(); ++v) {
-    ASSERT_EQ(woman.aura.V.row(v), fit.V.row(source_rows[v])) << "vertex " << v;
+    if (woman.aura.V.row(v) == fit.V.row(source_rows[v])) continue;
+    ++moved;  // only the untangling near the toes moves a vertex (the soles are at y = 0)
+    EXPECT_GE(v, pruned.num_skin_vertices);
+    EXPECT_LT(pruned.V(v, 1), 0.05) << "vertex " << v;
   }
+  std::printf("  %d of the woman's aura vertices untangled after pruning\n", moved);
   for (const CharacterModel* m : {&built->family->model, &woman}) {
     SCOPED_TRACE(m->body.name);
     EXPECT_EQ(ValidateAuraMesh(m->aura, m->body.skin, 1e-14), "");
     EXPECT_GT(MinSignedVolume(m->aura.V, m->aura.T), 1e-14);
+    // No skin triangle is given up: each still bounds its tet, and so the inner boundary is
+    // still the whole skin; only tets off the skin in the toe gaps went.
+    const std::vector<SkinFaceTet> face_tets = SkinFaceTets(m->aura, m->body.skin);
+    int without = 0;
+    for (const SkinFaceTet& face : face_tets) without += face.tet < 0;
+    EXPECT_EQ(without, 0);
+    EXPECT_EQ(Summarize(*m).skin_triangles_without_tet, 0);
   }
-  // What pruning gives up: the skin triangles of those gaps bound no tet; chord splitting, the
-  // global untangling and keeping the fits keep them few (MakeHuman: 17 of 26756), and all
-  // of them are between the toes (the soles are at y = 0).
-  const CharacterSummary summary = Summarize(woman);
-  std::printf("  %d of %d skin triangles bound no tet\n", summary.skin_triangles_without_tet,
-              summary.skin_triangles);
-  EXPECT_GT(summary.skin_triangles_without_tet, 0);
-  EXPECT_LT(summary.skin_triangles_without_tet, 0.001 * summary.skin_triangles);
-  const std::vector<SkinFaceTet> face_tets = SkinFaceTets(woman.aura, woman.body.skin);
-  int uncovered = 0;
-  for (size_t f = 0; f < face_tets.size(); ++f) {
-    if (face_tets[f].tet >= 0) continue;
-    ++uncovered;
-    for (const TriMesh* skin : {&built->family->model.body.skin, &woman.body.skin}) {
-      for (int k = 0; k < 3; ++k) EXPECT_LT(skin->V(skin->F(f, k), 1), 0.03) << "triangle " << f;
-    }
-  }
-  EXPECT_EQ(uncovered, summary.skin_triangles_without_tet);
   // The count survives the asset file.
   const auto decoded = FromAssetProto(ToAssetProto(woman));
   ASSERT_TRUE(decoded.ok()) << decoded.status();

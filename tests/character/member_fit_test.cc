@@ -1,6 +1,6 @@
 // A member's aura fit carried across a pruning round (character_builder.h): kept as it is when
-// it still holds every tet of the pruned template above the bound, fitted anew otherwise. On the
-// built-in template and average woman (the suite's built cast).
+// it still holds every tet of the pruned template above the bound, untangled from where it is
+// otherwise. On the built-in template and average woman (the suite's built cast).
 #include <gtest/gtest.h>
 
 #include "core/aura/aura_prune.h"
@@ -87,23 +87,37 @@ TEST(MemberFit, AFitStillValidOnThePrunedTemplateIsKeptAsItIs) {
   EXPECT_NE(fresh->aura.V, kept.V);
 }
 
-TEST(MemberFit, AFitThatFoldsOnThePrunedTemplateIsFittedAnew) {
+TEST(MemberFit, AFitThatFoldsIsUntangledFromWhereItIs) {
   const TemplateAndWoman& s = Shared();
   ASSERT_TRUE(s.family);
   const auto whole = BuildCharacterModel(*s.family, s.woman);
   ASSERT_TRUE(whole.ok()) << whole.status();
   const AuraMesh& aura = s.family->model.aura;
-  // Fold one free vertex through the skin: its tets turn inside out.
+  // Fold one free vertex a few millimetres off the skin through it (mirrored through its
+  // nearest skin vertex): its tets turn inside out.
+  const int ns = aura.num_skin_vertices;
+  int v = ns;
+  while (!(aura.rest_signed_distance[v] > 0.003 && aura.rest_signed_distance[v] < 0.01)) ++v;
   MemberAuraFit folded;
   folded.V = whole->aura.V;
-  const int v = aura.num_skin_vertices + 7;
-  const double depth_m = aura.rest_signed_distance[v];
-  folded.V.row(v) -= 3 * depth_m * (folded.V.row(v) - folded.V.row(0)).normalized();
+  Eigen::Index nearest = 0;
+  (folded.V.topRows(ns).rowwise() - folded.V.row(v)).rowwise().squaredNorm().minCoeff(&nearest);
+  folded.V.row(v) = 2 * folded.V.row(nearest) - folded.V.row(v);
   ASSERT_LE(MinSignedVolume(folded.V, aura.T), 0);
-  const auto refit = BuildCharacterModel(*s.family, s.woman, nullptr, nullptr, &folded);
-  ASSERT_TRUE(refit.ok()) << refit.status();
-  EXPECT_EQ(refit->aura.V, whole->aura.V);  // the same deterministic fit as without it
-  EXPECT_GT(MinSignedVolume(refit->aura.V, refit->aura.T), s.family->min_tet_volume_m3);
+  MemberAuraFit repaired;
+  const auto member = BuildCharacterModel(*s.family, s.woman, nullptr, &repaired, &folded);
+  ASSERT_TRUE(member.ok()) << member.status();
+  EXPECT_GT(MinSignedVolume(member->aura.V, member->aura.T), s.family->min_tet_volume_m3);
+  EXPECT_EQ(repaired.V, member->aura.V);
+  // No new fit: away from the fold every vertex is where the kept fit had it.
+  int moved = 0;
+  for (int u = 0; u < aura.NumVertices(); ++u) {
+    if (member->aura.V.row(u) == folded.V.row(u)) continue;
+    ++moved;
+    EXPECT_GE(u, ns);
+    EXPECT_LT((whole->aura.V.row(u) - whole->aura.V.row(v)).norm(), 0.05) << "vertex " << u;
+  }
+  EXPECT_GT(moved, 0);
 }
 
 TEST(MemberFit, AFitOfTheWrongShapeIsRefused) {
