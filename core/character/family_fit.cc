@@ -82,8 +82,9 @@ absl::StatusOr<BuiltFamily> BuildFamilyPruningGaps(std::shared_ptr<const FamilyT
         WithoutTemplateTets(*family, prune, &source_rows);
     if (!pruned.ok()) return pruned.status();
     family = *std::move(pruned);
-    // Every member's fit keeps all tets but the removed ones above the bound: it stays, in
-    // the pruned aura's rows. (Fitting again would fold other tets near the removed ones.)
+    // Every member's fit stays, in the pruned aura's rows: as it is where it holds, untangled
+    // from there where a kept skin-face tet still folds. (Fitting again would fold other tets
+    // next to the removed ones.)
     fits.kept.assign(members.size(), MemberAuraFit{});
     for (size_t i = 0; i < members.size(); ++i) {
       const MemberAuraFit& fitted = fits.fits[i];
