@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -40,9 +41,7 @@ ArapFitter::ArapFitter(const AuraMesh& aura)
       grads_(ComputeTetGradients(aura.V, aura.T)) {
   if (num_fixed_ <= 0 || num_fixed_ >= rest_.rows())
     throw std::invalid_argument("ArapFitter: need 0 < num_skin_vertices < #V");
-  vertex_tets_.resize(rest_.rows());
-  for (int t = 0; t < T_.rows(); ++t)
-    for (int i = 0; i < 4; ++i) vertex_tets_[T_(t, i)].push_back(t);
+  vertex_tets_ = TetsAroundVertices(T_, num_vertices());
   solver_ = std::make_shared<Solver>();
   solver_->compute(FreeBlock(Eigen::VectorXd::Ones(T_.rows()), &K_fs_));
   if (solver_->info() != Eigen::Success)
@@ -227,7 +226,7 @@ std::string ArapFitter::Fit(const Vertices& skin, const ArapOptions& options, Ve
   x.bottomRows(nf) = rest_.bottomRows(nf) - solver_->solve(K_fs_ * u_s);
   rep.iterations = Iterate(*solver_, K_fs_, Eigen::VectorXd::Ones(T_.rows()), options,
                            options.max_iterations, &x, &rep.last_step_m);
-  return Finish(options, /*repair=*/false, start, &x, &rep, report);
+  return Finish(options, /*repair=*/false, start, &x, std::move(rep), report);
 }
 
 std::string ArapFitter::Repair(const ArapOptions& options, Vertices* x, ArapReport* report) const {
@@ -235,15 +234,13 @@ std::string ArapFitter::Repair(const ArapOptions& options, Vertices* x, ArapRepo
   if (x->rows() != num_vertices())
     return "FitAura: the fit to repair has " + std::to_string(x->rows()) + " vertices, the " +
            "template aura " + std::to_string(num_vertices());
-  ArapReport rep;
-  return Finish(options, /*repair=*/true, start, x, &rep, report);
+  return Finish(options, /*repair=*/true, start, x, ArapReport{}, report);
 }
 
 std::string ArapFitter::Finish(const ArapOptions& options, bool repair,
                                std::chrono::steady_clock::time_point start, Vertices* x_ptr,
-                               ArapReport* rep_ptr, ArapReport* report) const {
+                               ArapReport rep, ArapReport* report) const {
   Vertices& x = *x_ptr;
-  ArapReport& rep = *rep_ptr;
   const int nf = num_vertices() - num_fixed_;
   Eigen::VectorXd w = Eigen::VectorXd::Ones(T_.rows());
   auto min_volume = [&](std::vector<int>* bad) {

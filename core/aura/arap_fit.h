@@ -75,10 +75,10 @@ class ArapFitter {
   int num_skin_vertices() const { return num_fixed_; }
 
  private:
-  // After the ARAP iterations: the fallbacks, the report (*rep, copied to *report) and the
+  // After the ARAP iterations (counted in rep): the fallbacks, the report (to *report) and the
   // failure message. A `repair` works on the folded tets only and does not stiffen.
   std::string Finish(const ArapOptions& options, bool repair,
-                     std::chrono::steady_clock::time_point start, Vertices* x, ArapReport* rep,
+                     std::chrono::steady_clock::time_point start, Vertices* x, ArapReport rep,
                      ArapReport* report) const;
   // Runs local/global iterations from *x with the factor `solver` of K_ff (weighted by w).
   int Iterate(const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& solver,

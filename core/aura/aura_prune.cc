@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/aura/skin_face_tets.h"
+#include "core/geometry/tetrahedron.h"
 
 namespace aura {
 
@@ -69,10 +70,7 @@ std::vector<int> TetsToPruneFor(const AuraMesh& aura, const TriMesh& skin,
     skin_face[f.tet] = 1;
     apex[f.tet] = aura.T(f.tet, f.apex);
   }
-  std::vector<std::vector<int>> vertex_tets(aura.NumVertices());
-  for (int t = 0; t < aura.NumTets(); ++t) {
-    for (int k = 0; k < 4; ++k) vertex_tets[aura.T(t, k)].push_back(t);
-  }
+  const std::vector<std::vector<int>> vertex_tets = TetsAroundVertices(aura.T, aura.NumVertices());
   std::vector<int> out;
   int on_faces = 0;
   for (int t : bad) {

@@ -309,11 +309,8 @@ int SplitSkinChords(const Triangles& skin_faces, int ns, Vertices* V_ptr, Tetrah
   if (chords.empty()) return 0;
 
   std::vector<Eigen::Vector4i> tets(T.rows());
-  std::vector<std::vector<int>> vertex_tets(V.rows());
-  for (int t = 0; t < T.rows(); ++t) {
-    tets[t] = T.row(t).transpose();
-    for (int i = 0; i < 4; ++i) vertex_tets[T(t, i)].push_back(t);
-  }
+  for (int t = 0; t < T.rows(); ++t) tets[t] = T.row(t).transpose();
+  std::vector<std::vector<int>> vertex_tets = TetsAroundVertices(T, static_cast<int>(V.rows()));
   std::vector<Eigen::Vector3d> points(V.rows());
   for (int v = 0; v < V.rows(); ++v) points[v] = V.row(v).transpose();
   for (const auto& [a, b] : chords) {

@@ -26,6 +26,14 @@ bool ContainsPoint(const Eigen::Vector4d& barycentric, double eps) {
   return (barycentric.array() >= -eps).all();
 }
 
+std::vector<std::vector<int>> TetsAroundVertices(const Tetrahedra& T, int num_vertices) {
+  std::vector<std::vector<int>> out(num_vertices);
+  for (int t = 0; t < T.rows(); ++t) {
+    for (int k = 0; k < 4; ++k) out[T(t, k)].push_back(t);
+  }
+  return out;
+}
+
 double MinSignedVolume(const Vertices& V, const Tetrahedra& T) {
   double min_volume = std::numeric_limits<double>::infinity();
   for (Eigen::Index t = 0; t < T.rows(); ++t) {

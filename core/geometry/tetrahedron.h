@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <vector>
 
 #include "core/common/types.h"
 
@@ -71,6 +72,9 @@ class TetrahedronLocator {
   double sign_ = 1, bound_ = 0, inv_volume6_ = 0;
   bool valid_ = false;
 };
+
+// For each of num_vertices vertices, the rows of T that use it, in increasing order.
+std::vector<std::vector<int>> TetsAroundVertices(const Tetrahedra& T, int num_vertices);
 
 // Smallest SignedVolume over the tetrahedra T of vertices V (cubic metres): <= 0 means some
 // element is degenerate or inverted. +infinity for no tetrahedra.

@@ -110,7 +110,7 @@ int RunFamily(const FamilyArgs& args) {
   aura_options.min_tet_volume_m3 = 1e-14;
   // Their creases also slide between members (the toes), which a tet holding skin vertices of
   // both sides of a gap cannot follow (crease_layer.h); splitting those tets' chords halves
-  // tets that are flat already (MakeHuman man: 0.45 deg at worst).
+  // tets that are flat already (MakeHuman man: 0.41 deg at worst).
   aura_options.split_skin_chords = true;
   aura_options.min_dihedral_deg = 0.4;
   auto family =
