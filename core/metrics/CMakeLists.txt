@@ -1,5 +1,6 @@
-# Quality measurements of a retargeting run (issue 3, section 6): plain functions over posed
-# skins and joint frames, plus the accumulator that writes the report JSON.
+# Quality measurements of a retargeting run (contact preservation, penetration, interaction
+# error, bone directions, foot skate, jitter, timings): plain functions over posed skins and
+# joint frames, plus the accumulator that writes the report JSON (retarget_report.h).
 aura_library(aura_metrics
   SOURCES
     posed_skin.cc

@@ -1,4 +1,4 @@
-// Contact preservation (issue 3, section 6, `contact_preservation`): of the skin vertices that
+// Contact preservation (the report's `contact_preservation`): of the skin vertices that
 // touch the partner in the SOURCE pair, the fraction whose same-index vertex in the TARGET pair
 // still touches the other target. All characters share one skin topology, so vertex i is the
 // same body location on every character.

@@ -1,4 +1,4 @@
-// Interaction error (issue 3, section 6, `interaction_error_cm`): how far each target
+// Interaction error (the report's `interaction_error_cm`): how far each target
 // interaction point x_i ended from the point p_t,i the aura mesh asked for (paper eq. 9, the
 // residual of Es after the solve), over all interaction points of all frames.
 #pragma once

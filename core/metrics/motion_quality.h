@@ -1,8 +1,8 @@
-// Motion-quality figures of a retargeted pair against its source (issue 3, section 6):
-// bone-direction error, foot skate during source foot contact, and jitter. Each has a
-// per-frame kernel (what a streaming accumulator calls) and a whole-clip form over a
-// trajectory. Joint frames come from ForwardKinematics: world frame, metres, +Y up; the
-// ground is the plane y = 0.
+// Motion-quality figures of a retargeted pair against its source (the report's
+// bone_direction_error_deg, foot_skate_cm and jitter; retarget_report.h): bone-direction error,
+// foot skate during source foot contact, and jitter. Each has a per-frame kernel (what a streaming
+// accumulator calls) and a whole-clip form over a trajectory. Joint frames come from
+// ForwardKinematics: world frame, metres, +Y up; the ground is the plane y = 0.
 #pragma once
 
 #include <Eigen/Core>

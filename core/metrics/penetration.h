@@ -1,7 +1,7 @@
-// Skin interpenetration of two posed characters, measured WITHOUT the aura mesh (issue 3,
-// section 6, `penetration_cm`): the depth of a skin vertex of one character inside the other
-// character's closed posed skin is minus its signed distance to that skin (pseudo-normal sign,
-// exact for closed manifolds; see TriangleTree::SignedDistance). A posed skin is not always
+// Skin interpenetration of two posed characters, measured WITHOUT the aura mesh (the report's
+// `penetration_cm`, retarget_report.h): the depth of a skin vertex of one character inside the
+// other character's closed posed skin is minus its signed distance to that skin (pseudo-normal
+// sign, exact for closed manifolds; see TriangleTree::SignedDistance). A posed skin is not always
 // one: linear blend skinning folds it through itself at a bent, twisted waist, where the
 // pseudo-normal sign is wrong, so verdicts deeper than 2 mm are confirmed with the generalized
 // winding number (TriangleTree::SignedDistanceOfPosedSkin).

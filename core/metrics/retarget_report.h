@@ -1,4 +1,4 @@
-// The quality report of one retargeting run (issue 3, section 6): feed it each frame's figures
+// The quality report of one retargeting run: feed it each frame's figures
 // with AddFrame, then ToJson. The JSON object has exactly these keys (units in the names):
 //
 //   frames                        number of frames added

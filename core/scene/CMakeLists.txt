@@ -1,5 +1,6 @@
-# Test scenes (issue 3, section 5): contact-rich two-person source clips authored on the
-# built-in characters with the engine's own IK.
+# Test scenes: contact-rich two-person source clips (a shoulder rub, a hug, a handshake, a
+# punch, after the paper's experiments in section 7) authored on the built-in characters with
+# the engine's own IK.
 aura_library(aura_scene
   SOURCES scene_kind.cc scene_script.cc hand_regions.cc partner_surface.cc scene_poses.cc
           contact_check.cc scene_plan.cc scene_author.cc scene_output.cc

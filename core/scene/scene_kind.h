@@ -1,5 +1,6 @@
-// The kinds of two-person test scene that aura-scene authors (issue 3, section 5): contact-rich
-// source clips for the retargeting tests and the README demo.
+// The kinds of two-person test scene that aura-scene authors: contact-rich source clips for the
+// retargeting tests and the README demo, after the paper's experiments (section 7: shoulder
+// rubbing, boxing, a hugging pose).
 #pragma once
 
 #include <optional>

@@ -1,5 +1,5 @@
-// The engine's quality bar on short generated scenes (the engine issue's "done means", here on
-// 1.5 s clips so the suite stays fast; the full-length table comes from aura-retarget): a
+// The engine's quality bar on short generated scenes (1.5 s clips, so the suite stays fast;
+// the full-length table comes from aura-retarget): a
 // shoulder rub, a handshake and a punch authored on the average pair, retargeted by the batch
 // program's own path onto pairs of other heights and builds. The punch onto short + thin is
 // the case the contact falloff of eq. (10) exists for (session_options.h): with the paper's
