@@ -92,6 +92,10 @@ class ImplicitBody {
   };
 
  private:
+  // The flat list of every primitive (all_) and the padded bounding box, once the parts are
+  // built.
+  void IndexPrimitives();
+
   Part core_;
   std::array<Part, 2> legs_, arms_;  // left, right
   std::array<Hand, 2> hands_;
