@@ -2,5 +2,5 @@
 # weights, and the BodyModel that makes bodies from it.
 aura_library(aura_body
   SOURCES body_shape.cc proportions.cc sdf_primitives.cc implicit_body.cc template_skin.cc narrow_band.cc
-          template_weights.cc body_model.cc debug_obj.cc
+          template_weights.cc body_model.cc
   DEPS aura_geometry aura_skinning TBB::tbb)

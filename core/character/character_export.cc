@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "absl/strings/str_cat.h"
+#include "core/geometry/obj_writer.h"
 
 namespace aura {
 namespace {
@@ -29,15 +30,7 @@ absl::Status ExportCharacter(const CharacterModel& m, const std::string& prefix,
   std::ofstream out;
   const std::string obj = prefix + ".skin.obj";
   if (auto s = Open(obj, &out); !s.ok()) return s;
-  out << "# " << m.body.name << " rest skin, metres, +Y up, facing +Z\n";
-  for (Eigen::Index v = 0; v < m.body.skin.V.rows(); ++v) {
-    out << "v " << m.body.skin.V(v, 0) << ' ' << m.body.skin.V(v, 1) << ' ' << m.body.skin.V(v, 2)
-        << '\n';
-  }
-  for (Eigen::Index f = 0; f < m.body.skin.F.rows(); ++f) {
-    out << "f " << m.body.skin.F(f, 0) + 1 << ' ' << m.body.skin.F(f, 1) + 1 << ' '
-        << m.body.skin.F(f, 2) + 1 << '\n';
-  }
+  WriteObj(m.body.skin, out, absl::StrCat(m.body.name, " rest skin, metres, +Y up, facing +Z"));
   if (auto s = Close(obj, &out); !s.ok()) return s;
   written->push_back(obj);
 

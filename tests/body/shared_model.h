@@ -4,11 +4,12 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include "core/body/body_model.h"
-#include "core/body/debug_obj.h"
+#include "core/geometry/obj_writer.h"
 
 namespace aura::testing_body {
 
@@ -27,7 +28,10 @@ inline const std::vector<Body>& SharedCast() {
     const char* dir = std::getenv("AURA_BODY_OBJ_DIR");
     for (const BodyShape& shape : BuiltInCast()) {
       out.push_back(SharedModel().MakeBody(shape));
-      if (dir) WriteObj(out.back().skin, std::string(dir) + "/" + shape.name + ".obj");
+      if (dir) {
+        std::ofstream obj(std::string(dir) + "/" + shape.name + ".obj");
+        WriteObj(out.back().skin, obj, shape.name);
+      }
     }
     return out;
   }();
