@@ -12,8 +12,14 @@
 // closed-form skew products. The factorisation is the same size either way (TinySolver
 // defaults to LDLT, which measured slower than LLT at n = 318).
 //
+// The one Levenberg-Marquardt loop of the engine: the two-character IK runs it on its
+// NormalEquations, the joint-position fit (core/motion/joint_position_fit.h) on a dense J^T J.
+//
+// Equations: any type with members H (Eigen::MatrixXd, n x n; only the lower triangle is read)
+// and g (Eigen::VectorXd, n), e.g. NormalEquations. The cost is sum |r|^2 (no factor 1/2),
+// H = J^T J and g = J^T r, so the predicted decrease of a step is -delta.g + mu delta.D delta.
 // Problem concept (all allocation-free):
-//   double Linearize(NormalEquations* ne);          cost, H (lower), g at the current state
+//   double Linearize(Equations* ne);                 cost, H (lower), g at the current state
 //   double TrialCost(const Eigen::VectorXd& delta);  cost at state (+) delta, kept as trial
 //   void AcceptTrial();                              state <- trial
 #pragma once
@@ -25,7 +31,6 @@
 #include <Eigen/Core>
 
 #include "core/ik/ik_types.h"
-#include "core/ik/normal_equations.h"
 
 namespace aura::ik {
 
@@ -50,8 +55,8 @@ struct LmResult {
   IkTermination termination = IkTermination::kMaxIterations;
 };
 
-template <class Problem>
-LmResult SolveLevenbergMarquardt(const LmOptions& o, Problem* problem, NormalEquations* ne,
+template <class Problem, class Equations>
+LmResult SolveLevenbergMarquardt(const LmOptions& o, Problem* problem, Equations* ne,
                                  LmWorkspace* ws) {
   LmResult result;
   double cost = problem->Linearize(ne);
@@ -68,7 +73,7 @@ LmResult SolveLevenbergMarquardt(const LmOptions& o, Problem* problem, NormalEqu
       result.termination = IkTermination::kCost;
       break;
     }
-    if (ne->g.lpNorm<Eigen::Infinity>() <= o.gradient_tolerance) {
+    if (ne->g.template lpNorm<Eigen::Infinity>() <= o.gradient_tolerance) {
       result.termination = IkTermination::kGradient;
       break;
     }

@@ -60,17 +60,46 @@ absl::StatusOr<JointPositionFitter> JointPositionFitter::Create(const PositionLa
       3 * static_cast<int>(layout.canonical.size()) + 3 * static_cast<int>(f.active_.size());
   f.J_.setZero(m, n);
   f.r_.setZero(m);
-  f.H_.setZero(n, n);
-  f.g_.setZero(n);
-  f.delta_.setZero(n);
-  // Sized and given a valid status by factoring I: `f` is returned by value, and copying an
-  // LDLT that was never computed reads its uninitialised status (an invalid enum load).
-  f.ldlt_.compute(Eigen::MatrixXd::Identity(n, n));
+  f.normal_.H.setZero(n, n);
+  f.normal_.g.setZero(n);
+  f.lm_.Resize(n);
   return f;
 }
 
-double JointPositionFitter::Residuals(const JointPositionFrame& x, bool with_jacobian) {
-  ForwardKinematics(skeleton_, pose_, &fk_);
+// Fit's current pose and frame as seen by SolveLevenbergMarquardt. On a cold start the prior
+// is re-anchored at every accepted iterate (see the header).
+class JointPositionFitter::LmProblem {
+ public:
+  LmProblem(JointPositionFitter* fitter, const JointPositionFrame& x, bool cold)
+      : fitter_(fitter), x_(x), cold_(cold) {}
+
+  double Linearize(DenseNormalEquations* ne) {
+    const double cost = fitter_->Residuals(fitter_->pose_, x_, true);
+    ne->H.noalias() = fitter_->J_.transpose() * fitter_->J_;
+    ne->g.noalias() = fitter_->J_.transpose() * fitter_->r_;
+    return cost;
+  }
+  double TrialCost(const Eigen::VectorXd& delta) {
+    fitter_->trial_ = fitter_->pose_;
+    fitter_->ApplyStep(delta, &fitter_->trial_);
+    return fitter_->Residuals(fitter_->trial_, x_, false);
+  }
+  void AcceptTrial() {
+    fitter_->pose_ = fitter_->trial_;
+    // No previous frame to lean on: the prior follows the iterate, i.e. acts as damping
+    // only, so it cannot bias the first fit toward the rough cold-start guess.
+    if (cold_) fitter_->previous_ = fitter_->pose_;
+  }
+
+ private:
+  JointPositionFitter* fitter_;
+  const JointPositionFrame& x_;
+  bool cold_;
+};
+
+double JointPositionFitter::Residuals(const Pose& pose, const JointPositionFrame& x,
+                                      bool with_jacobian) {
+  ForwardKinematics(skeleton_, pose, &fk_);
   if (with_jacobian) J_.setZero();
   int row = 0;
   for (size_t i = 0; i < rig_canonical_.size(); ++i, row += 3) {
@@ -92,7 +121,7 @@ double JointPositionFitter::Residuals(const JointPositionFrame& x, bool with_jac
   }
   const double w = options_.prior_weight;
   for (int a : active_) {
-    const Eigen::AngleAxisd d(previous_.local_rotations[a].conjugate() * pose_.local_rotations[a]);
+    const Eigen::AngleAxisd d(previous_.local_rotations[a].conjugate() * pose.local_rotations[a]);
     r_.segment<3>(row) = w * d.angle() * d.axis();
     if (with_jacobian) J_.block<3, 3>(row, column_[a]).diagonal().setConstant(w);
     row += 3;
@@ -100,14 +129,14 @@ double JointPositionFitter::Residuals(const JointPositionFrame& x, bool with_jac
   return r_.squaredNorm();
 }
 
-void JointPositionFitter::ApplyStep(const Eigen::VectorXd& delta) {
-  pose_.root_position += delta.head<3>();
+void JointPositionFitter::ApplyStep(const Eigen::VectorXd& delta, Pose* pose) const {
+  pose->root_position += delta.head<3>();
   for (int a : active_) {
     const Eigen::Vector3d v = delta.segment<3>(column_[a]);
     const double angle = v.norm();
     if (angle == 0) continue;
-    pose_.local_rotations[a] =
-        (pose_.local_rotations[a] * Eigen::Quaterniond(Eigen::AngleAxisd(angle, v / angle)))
+    pose->local_rotations[a] =
+        (pose->local_rotations[a] * Eigen::Quaterniond(Eigen::AngleAxisd(angle, v / angle)))
             .normalized();
   }
 }
@@ -179,42 +208,17 @@ PositionFitReport JointPositionFitter::Fit(const JointPositionFrame& x, Pose* po
     if (warm_) *pose = pose_;
     return report;
   }
-  int iterations = options_.max_iterations;
   const bool cold = !warm_;
-  if (cold) {
-    ColdStart(x);
-    iterations = options_.first_frame_iterations;
-  }
+  if (cold) ColdStart(x);
   previous_ = pose_;
-  double cost = Residuals(x, true);
-  double lambda = 1e-4;
-  for (int it = 0; it < iterations; ++it) {
-    report.iterations = it + 1;
-    H_.noalias() = J_.transpose() * J_;
-    g_.noalias() = J_.transpose() * r_;
-    H_.diagonal() += lambda * (H_.diagonal().array() + 1e-9).matrix();
-    ldlt_.compute(H_);
-    delta_ = -ldlt_.solve(g_);
-    trial_ = pose_;
-    ApplyStep(delta_);
-    double new_cost = Residuals(x, true);
-    if (new_cost < cost) {
-      if (cold) {
-        // No previous frame to lean on: the prior follows the iterate, i.e. acts as damping
-        // only, so it cannot bias the first fit toward the rough cold-start guess.
-        previous_ = pose_;
-        new_cost = Residuals(x, true);
-      }
-      cost = new_cost;
-      lambda = std::max(lambda * 0.3, 1e-9);
-      if (delta_.norm() < options_.step_tolerance) break;
-    } else {
-      pose_ = trial_;
-      cost = Residuals(x, true);
-      lambda *= 10;
-      if (lambda > 1e8) break;
-    }
-  }
+  ik::LmOptions lm;
+  lm.max_iterations = cold ? options_.first_frame_iterations : options_.max_iterations;
+  lm.step_tolerance = options_.step_tolerance;
+  lm.function_tolerance = 0;  // as many iterations as the frame allows
+  LmProblem problem(this, x, cold);
+  report.iterations = ik::SolveLevenbergMarquardt(lm, &problem, &normal_, &lm_).iterations;
+  // The solver's last evaluation may have been a rejected trial: the figures are the pose's.
+  ForwardKinematics(skeleton_, pose_, &fk_);
   double sum = 0;
   for (size_t i = 0; i < rig_canonical_.size(); ++i) {
     const int c = rig_canonical_[i];

@@ -4,8 +4,9 @@
 // observed joint; the rest keep the identity, nothing observes them). Per frame we minimise
 //   E(q) = sum_i |p_{c_i}(q) - x_i|^2 + w^2 sum_a |log(R_a_prev^T R_a)|^2
 // over observed rig joints i (canonical joint c_i, NaN rows skipped), p from forward
-// kinematics (skeleton.h), with Levenberg-Marquardt, warm-started from the previous frame's
-// solution. The second term is a weak prior toward the previous frame: it decides what the
+// kinematics (skeleton.h), with the engine's Levenberg-Marquardt loop (core/ik/lm_solver.h)
+// on the dense J^T J, warm-started from the previous frame's solution.
+// The second term is a weak prior toward the previous frame: it decides what the
 // positions cannot (the twist of a straight limb, a forearm's roll without hand points) and
 // is second order elsewhere (w = 0.01 m/rad: 1 rad of deviation costs as much as 1 cm).
 // Updates are R_a <- R_a exp([delta_a]) in the joint's local frame, so the Jacobian column of
@@ -18,12 +19,12 @@
 // No joint limits: the capture is trusted to be human.
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <array>
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "core/ik/lm_solver.h"
 #include "core/motion/capture_layouts.h"
 #include "core/motion/position_skeleton.h"
 #include "core/skeleton/skeleton.h"
@@ -60,10 +61,19 @@ class JointPositionFitter {
   void Reset() { warm_ = false; }
 
  private:
+  class LmProblem;  // Fit's state in the Problem concept of lm_solver.h
+  // The normal equations H = J^T J (n x n) and g = J^T r (n) of one linearisation.
+  struct DenseNormalEquations {
+    Eigen::MatrixXd H;
+    Eigen::VectorXd g;
+  };
+
   JointPositionFitter() = default;
   void ColdStart(const JointPositionFrame& x);
-  double Residuals(const JointPositionFrame& x, bool with_jacobian);
-  void ApplyStep(const Eigen::VectorXd& delta);
+  // Fills r_ (and J_) at `pose` against `x`; returns |r|^2. Leaves fk_ at `pose`.
+  double Residuals(const Pose& pose, const JointPositionFrame& x, bool with_jacobian);
+  // pose <- pose (+) delta: root translation, then R_a <- R_a exp([delta_a]).
+  void ApplyStep(const Eigen::VectorXd& delta, Pose* pose) const;
 
   Skeleton skeleton_;
   PositionFitOptions options_;
@@ -71,11 +81,13 @@ class JointPositionFitter {
   std::vector<int> active_;               // active joints, canonical order
   std::array<int, kNumJoints> column_{};  // first unknown of each active joint, -1 if none
   bool warm_ = false;
+  // Work buffers, sized once by Create: Fit allocates nothing.
   Pose pose_, previous_, trial_;
   JointTransforms fk_;
-  Eigen::MatrixXd J_, H_;
-  Eigen::VectorXd r_, g_, delta_;
-  Eigen::LDLT<Eigen::MatrixXd> ldlt_;
+  Eigen::MatrixXd J_;
+  Eigen::VectorXd r_;
+  DenseNormalEquations normal_;
+  ik::LmWorkspace lm_;
 };
 
 }  // namespace aura
