@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <vector>
 
+#include "core/metrics/percentile.h"
+
 namespace aura::server {
 
 ServerStats::ServerStats() : start_(Clock::now()), period_start_(start_) {}
@@ -36,7 +38,7 @@ StatsSnapshot ServerStats::Snapshot() const {
   const Clock::time_point now = Clock::now();
   s.uptime_s = std::chrono::duration<double>(now - start_).count();
 
-  std::vector<float> window;
+  std::vector<double> window;
   {
     std::lock_guard lock(mu_);
     window.assign(solve_us_.begin(), solve_us_.begin() + solve_count_);
@@ -46,15 +48,9 @@ StatsSnapshot ServerStats::Snapshot() const {
       s.frames_per_second = static_cast<double>(s.frames_processed) / s.uptime_s;
     }
   }
-  // Nearest-rank percentiles; nth_element keeps this O(n) on a copy, off the hot path.
-  auto percentile = [&window](double p) -> double {
-    if (window.empty()) return 0;
-    const size_t k = std::min(window.size() - 1, static_cast<size_t>(p * window.size()));
-    std::nth_element(window.begin(), window.begin() + k, window.end());
-    return window[k];
-  };
-  s.solve_p50_us = percentile(0.50);
-  s.solve_p99_us = percentile(0.99);
+  // On the copy, off the hot path (percentile.h: a partial selection, O(n)).
+  s.solve_p50_us = Percentile(window, 0.50);
+  s.solve_p99_us = Percentile(window, 0.99);
   return s;
 }
 

@@ -19,7 +19,7 @@ struct StatsSnapshot {
   uint64_t frames_processed = 0;
   uint64_t frames_dropped = 0;
   double frames_per_second = 0;  // over the last completed period (or since start)
-  double solve_p50_us = 0;       // over the last kWindow solves
+  double solve_p50_us = 0;       // over the last kWindow solves (core/metrics/percentile.h)
   double solve_p99_us = 0;
   double uptime_s = 0;
 };

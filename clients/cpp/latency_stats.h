@@ -1,5 +1,6 @@
 // Percentile summaries of latency samples, shared by aura-client and aura-load so that both
-// report the same figures the same way (nearest-rank percentiles, microseconds in, ms out).
+// report the same figures the same way (microseconds in, ms out), with the percentiles of
+// the run report, aura-bench and the server (core/metrics/percentile.h).
 #pragma once
 
 #include <cstddef>
@@ -13,9 +14,6 @@ struct LatencySummary {
   size_t count = 0;
   double p50_ms = 0, p95_ms = 0, p99_ms = 0, max_ms = 0, mean_ms = 0;
 };
-
-// Nearest-rank percentile (p in [0, 100]) of `samples`, which it sorts; 0 when empty.
-double Percentile(std::vector<double>& samples, double p);
 
 // Summary of microsecond samples, in milliseconds. Copies, so the caller's order is kept.
 LatencySummary Summarize(std::vector<double> samples_us);

@@ -1,3 +1,7 @@
+# The one percentile definition (percentile.h), apart so that the clients and the server link
+# it without the rest of the area.
+aura_library(aura_percentile SOURCES percentile.cc)
+
 # Quality measurements of a retargeting run (issue 3, section 6): plain functions over posed
 # skins and joint frames, plus the accumulator that writes the report JSON.
 aura_library(aura_metrics
@@ -10,4 +14,4 @@ aura_library(aura_metrics
     interaction_error.cc
     timing.cc
     retarget_report.cc
-  DEPS aura_geometry aura_skinning aura_skeleton TBB::tbb nlohmann_json::nlohmann_json)
+  DEPS aura_percentile aura_geometry aura_skinning aura_skeleton TBB::tbb nlohmann_json::nlohmann_json)

@@ -1,21 +1,11 @@
 #include "core/metrics/timing.h"
 
 #include <algorithm>
-#include <cassert>
-#include <cmath>
 #include <numeric>
 
-namespace aura::metrics {
+#include "core/metrics/percentile.h"
 
-double PercentileOfSorted(const std::vector<double>& sorted, double q) {
-  assert(!sorted.empty() && "PercentileOfSorted: no samples");
-  q = std::clamp(q, 0.0, 1.0);
-  const double rank = q * static_cast<double>(sorted.size() - 1);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(rank));
-  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-  const double t = rank - static_cast<double>(lo);
-  return sorted[lo] + t * (sorted[hi] - sorted[lo]);
-}
+namespace aura::metrics {
 
 SampleSummary PercentileAccumulator::Summary() const {
   SampleSummary s;
@@ -32,10 +22,8 @@ SampleSummary PercentileAccumulator::Summary() const {
 }
 
 double PercentileAccumulator::Percentile(double q) const {
-  if (samples_.empty()) return 0.0;
-  std::vector<double> sorted = samples_;
-  std::sort(sorted.begin(), sorted.end());
-  return PercentileOfSorted(sorted, q);
+  std::vector<double> copy = samples_;
+  return aura::Percentile(copy, q);
 }
 
 }  // namespace aura::metrics

@@ -1,6 +1,7 @@
 // Order statistics of a stream of samples (per-stage and per-frame times, interaction-point
 // errors): keeps every sample, because exact tails are the point of p99 and a run of a few
-// thousand frames costs a few tens of kilobytes.
+// thousand frames costs a few tens of kilobytes. Percentiles are percentile.h's (linear
+// interpolation between the closest ranks).
 #pragma once
 
 #include <chrono>
@@ -15,11 +16,6 @@ struct SampleSummary {
   double mean = 0.0, p50 = 0.0, p95 = 0.0, p99 = 0.0, max = 0.0;
 };
 
-// Percentile q in [0, 1] of a sorted, non-empty sample by linear interpolation between the
-// closest ranks (rank q (n - 1), 0-based; NumPy's default, "type 7"), so p50 of {1, 2} is
-// 1.5 and q = 1 is the max.
-double PercentileOfSorted(const std::vector<double>& sorted, double q);
-
 class PercentileAccumulator {
  public:
   void Add(double sample) { samples_.push_back(sample); }
@@ -27,7 +23,7 @@ class PercentileAccumulator {
   std::size_t count() const { return samples_.size(); }
   // Sorts a copy: O(n log n), meant for the end of a run, not per frame.
   SampleSummary Summary() const;
-  // One percentile, q in [0, 1]; 0 when empty.
+  // One percentile, q in [0, 1] (percentile.h); 0 when empty.
   double Percentile(double q) const;
 
  private:

@@ -10,6 +10,7 @@ AURA_PY_STUBS=<build>/clients/python/gen.
 """
 
 import argparse
+import statistics
 import time
 
 from aura_client import AuraClient, pose_to_arrays, read_canonical_bvh
@@ -41,10 +42,10 @@ def main():
                       "solve %.1f ms, %d dropped" % (answer.frame_number, args.targets[0], *root_a,
                                                      d.interaction_points, d.solve_time_us / 1e3,
                                                      d.frames_dropped))
-        latencies_ms.sort()
         if latencies_ms:
+            # The median is p50 as the C++ tools define it (core/metrics/percentile.h).
             print("%d frames answered; latency p50 %.2f ms, max %.2f ms" %
-                  (len(latencies_ms), latencies_ms[len(latencies_ms) // 2], latencies_ms[-1]))
+                  (len(latencies_ms), statistics.median(latencies_ms), max(latencies_ms)))
 
 
 if __name__ == "__main__":
