@@ -1,7 +1,9 @@
-// Options of the template aura build (template_aura.h). Validate once with IsValid().
+// Options of the template aura build (template_aura.h). Validate once with Validate().
 #pragma once
 
 #include <string>
+
+#include "absl/status/status.h"
 
 #include "core/aura/crease_layer.h"
 
@@ -53,8 +55,8 @@ struct AuraOptions {
   // TetGen program; empty: look up "tetgen" on PATH.
   std::string tetgen_program;
 
-  // "" if usable, else what to fix.
-  std::string IsValid() const;
+  // OK if usable, else INVALID_ARGUMENT naming the field to fix.
+  absl::Status Validate() const;
 };
 
 }  // namespace aura

@@ -63,8 +63,8 @@ void RequireClosed(const TriMesh& mesh, const char* what) {
 AuraMesh BuildTemplateAura(const TriMesh& skin, const AuraOptions& options,
                            const ProgressCallback& progress, AuraBuildReport* report) {
   const auto start = Clock::now();
-  if (const std::string err = options.IsValid(); !err.empty())
-    throw std::invalid_argument("BuildTemplateAura: " + err);
+  if (const absl::Status s = options.Validate(); !s.ok())
+    throw std::invalid_argument("BuildTemplateAura: " + std::string(s.message()));
   {
     const MeshTopologyReport topo = AnalyzeTopology(skin);
     if (!topo.closed_manifold())

@@ -63,8 +63,8 @@ absl::Status CompleteTemplate(FamilyTemplate* out, CharacterBuildTimes* times) {
 absl::StatusOr<std::shared_ptr<const FamilyTemplate>> BuildFamilyTemplate(
     std::string family, Body template_body, const AuraOptions& options,
     const ProgressFn& progress) {
-  if (std::string err = options.IsValid(); !err.empty()) {
-    return absl::InvalidArgumentError(absl::StrCat("aura options: ", err));
+  if (absl::Status s = options.Validate(); !s.ok()) {
+    return absl::InvalidArgumentError(absl::StrCat("aura options: ", s.message()));
   }
   const auto start = std::chrono::steady_clock::now();
   auto out = std::make_shared<FamilyTemplate>();
