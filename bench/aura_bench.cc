@@ -202,11 +202,13 @@ nlohmann::json Percentiles(const metrics::PercentileAccumulator& a) {
 nlohmann::json TimeSession(const std::array<RuntimeCharacter, 2>& sources,
                            const std::array<RuntimeCharacter, 2>& targets,
                            const scene::AuthoredScene& clip, int threads,
-                           bool temporal_coherence = true) {
+                           bool temporal_coherence = true,
+                           const QuerySpacing& query_spacing = {}) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   SessionOptions options;
   options.frame_time_s = clip.frame_time_s;
   options.temporal_coherence = temporal_coherence;
+  options.query_spacing = query_spacing;
   auto session = RetargetSession::Create(sources, targets, options);
   if (!session.ok()) return {{"error", std::string(session.status().message())}};
   metrics::PercentileAccumulator skinning, broad, narrow, ik, frame, points, iterations;
@@ -275,18 +277,13 @@ int RunFrameBench(const std::string& scene_name, int threads, const std::string&
     return 1;
   }
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  CollisionModelOptions every_vertex;
-  every_vertex.query_spacing_m = every_vertex.hand_query_spacing_m = 0;
-  std::array<RuntimeCharacter, 2> every_vertex_sources = sources;
-  for (RuntimeCharacter& c : every_vertex_sources) {
-    c.collision = BuildCollisionModel(*c.model, every_vertex);
-  }
+  const QuerySpacing every_vertex{0, 0};
   // How much of each source skin the narrow phase locates (collision_model.h).
   nlohmann::json query_vertices = nlohmann::json::array();
   for (const RuntimeCharacter& c : sources) {
     int n = 0, hands = 0;
     for (int p = 0; p < kNumBodyParts; ++p) {
-      const int k = static_cast<int>(c.collision->parts[p].query_vertices.size());
+      const int k = static_cast<int>(c.collision->query_vertices->parts[p].size());
       n += k;
       if (p == kPartLeftHand || p == kPartRightHand) hands += k;
     }
@@ -304,8 +301,8 @@ int RunFrameBench(const std::string& scene_name, int threads, const std::string&
                            {"one_thread_without_coherence",
                             TimeSession(sources, targets, *clip, 1, /*temporal_coherence=*/false)},
                            {"one_thread_every_vertex_without_coherence",
-                            TimeSession(every_vertex_sources, targets, *clip, 1,
-                                        /*temporal_coherence=*/false)},
+                            TimeSession(sources, targets, *clip, 1,
+                                        /*temporal_coherence=*/false, every_vertex)},
                            {"all_threads", TimeSession(sources, targets, *clip,
                                                        threads > 0 ? threads : cores)}};
   if (json) {

@@ -1,11 +1,11 @@
 # The streaming service: aura_server (library: validation, reactor, service, registry) and the
 # aura-server program. gRPC and its reflection library are linked here only.
 aura_library(aura_server
-  SOURCES retarget_engine.cc character_registry.cc asset_loading.cc builtin_cast.cc frame_validation.cc
-          session_validation.cc pending_frames.cc server_stats.cc worker_pool.cc
-          stream_registry.cc auth.cc proto_convert.cc retarget_reactor.cc service.cc
-          aura_server.cc aura_engine.cc
-  DEPS aura_service_proto aura_retarget aura_character aura_body aura_asset aura_skeleton
+  SOURCES retarget_engine.cc character_registry.cc character_registry_loading.cc builtin_cast.cc
+          frame_validation.cc session_validation.cc pending_frames.cc server_stats.cc
+          worker_pool.cc stream_registry.cc auth.cc proto_convert.cc retarget_reactor.cc
+          retargeter_service.cc server_lifecycle.cc aura_retarget_engine.cc
+  DEPS aura_service_proto aura_retarget aura_percentile aura_character aura_body aura_asset aura_skeleton
        ${AURA_GRPCPP_REFLECTION} PkgConfig::GRPCPP TBB::tbb spdlog::spdlog absl::status
        absl::statusor absl::strings absl::str_format)
 
@@ -24,6 +24,7 @@ if(AURA_FUZZ)
     aura_executable(frame_validation_fuzzer
       SOURCES fuzz/frame_validation_fuzzer.cc frame_validation.cc session_validation.cc
               pending_frames.cc retarget_engine.cc character_registry.cc
+              ${AURA_SOURCE_ROOT}/core/retarget/session_options.cc
       DEPS aura_service_proto aura_skeleton absl::status absl::statusor absl::strings
            absl::str_format)
     target_compile_options(frame_validation_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -20,7 +20,9 @@ class CharacterRegistry {
   // Loads every *.aura file in `dir` in parallel (oneTBB), logging progress. If `dir` is
   // missing or holds no asset and `build_if_empty` is set, first builds the built-in cast
   // into it (builtin_cast.h; minutes, with progress in the log). Any unreadable asset fails
-  // the whole load: a server must not start with half its cast.
+  // the whole load: a server must not start with half its cast. Defined in
+  // character_registry_loading.cc, apart from the lookups, so that code needing only those
+  // (the fuzzer) links neither the asset codec nor the cast builder.
   static absl::StatusOr<std::shared_ptr<const CharacterRegistry>> LoadDirectory(
       const std::string& dir, bool build_if_empty = true);
 

@@ -10,8 +10,8 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
-#include "server/aura_engine.h"
-#include "server/aura_server.h"
+#include "server/aura_retarget_engine.h"
+#include "server/server_lifecycle.h"
 #include "server/character_registry.h"
 #include "server/retarget_engine.h"
 
@@ -75,8 +75,8 @@ int main(int argc, char** argv) {
   sigaddset(&signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
-  if (std::string why = options.IsValid(); !why.empty()) {
-    std::fprintf(stderr, "aura-server: %s\n", why.c_str());
+  if (absl::Status s = options.Validate(); !s.ok()) {
+    std::fprintf(stderr, "aura-server: %s\n", std::string(s.message()).c_str());
     return 2;
   }
   auto registry = aura::server::CharacterRegistry::LoadDirectory(assets, build_cast);

@@ -8,6 +8,7 @@
 // per-stream buffer in themselves (the model/workspace split of STYLE.md).
 //
 // Everything here is plain C++: no Protobuf, no gRPC, so the engine links without them.
+// (SessionOptions, core/retarget/session_options.h, is a plain struct.)
 #pragma once
 
 #include <array>
@@ -24,6 +25,7 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "core/character/character_model.h"
+#include "core/retarget/session_options.h"
 #include "core/skeleton/skeleton.h"
 
 namespace aura::server {
@@ -50,24 +52,14 @@ struct SourceActorSpec {
   std::optional<SourceSkeletonSpec> skeleton;  // set otherwise
 };
 
-// Energy weights lambda of paper eq. (8), validated finite and >= 0.
-struct SessionWeights {
-  double interaction = 3.0;  // ls, eq. 9
-  double direction = 1.0;    // ld, eq. 11
-  double root = 0.3;         // lb, eq. 12
-  double contact = 0.5;      // lg, eq. 13
-  double joint_angle = 0.1;  // lt, eq. 14
-  double smoothing = 0.0;    // lv, |q - q_prev|^2
-};
-
 // Everything an engine needs to open a session; index 0 is person A, 1 is person B.
 struct SessionConfig {
   std::array<SourceActorSpec, 2> sources;
   std::array<CharacterModelPtr, 2> targets;  // never null
-  SessionWeights weights;
-  double frame_time_s = 1.0 / 30;  // source frame period (SessionOpen.frame_rate_hz)
-  int guard_rounds = 0;            // SessionOpen.penetration_guard_rounds (0: off)
-  bool paper_falloff = false;      // SessionOpen.interaction_falloff == PAPER_FALLOFF
+  // The session's options: SessionOptions' defaults (the batch program's too), with what the
+  // SessionOpen message sets (weights, frame_rate_hz, penetration_guard_rounds,
+  // interaction_falloff), validated by SessionOptions::Validate.
+  SessionOptions options;
   std::string label;  // for logs only
 };
 
@@ -131,6 +123,6 @@ class RetargetSessionEngine {
 using EngineFactory =
     std::function<absl::StatusOr<std::unique_ptr<RetargetSessionEngine>>()>;
 
-// The production factory is AuraEngineFactory (aura_engine.h).
+// The production factory is AuraEngineFactory (aura_retarget_engine.h).
 
 }  // namespace aura::server

@@ -89,14 +89,9 @@ absl::Status DecodeSource(const v1::SourceActor& in, std::string field,
   }
 }
 
-absl::Status DecodeWeight(bool has, double value, absl::string_view name, double* out) {
-  if (!has) return absl::OkStatus();  // keep the default
-  if (!std::isfinite(value) || value < 0 || value > 1e6) {
-    return SessionError(absl::StrCat("weights.", name),
-                        absl::StrCat(value, " is not a weight in [0, 1e6]"));
-  }
-  *out = value;
-  return absl::OkStatus();
+// Unset weights keep the default; the values are checked with the rest of the options.
+void DecodeWeight(bool has, double value, double* out) {
+  if (has) *out = value;
 }
 
 }  // namespace
@@ -121,19 +116,13 @@ absl::Status DecodeSession(const v1::SessionOpen& in, const CharacterRegistry& r
     return s;
   }
   const v1::EnergyWeights& w = in.weights();
-  SessionWeights& out = config->weights;
-  for (absl::Status s : {DecodeWeight(w.has_interaction(), w.interaction(), "interaction",
-                                      &out.interaction),
-                         DecodeWeight(w.has_direction(), w.direction(), "direction",
-                                      &out.direction),
-                         DecodeWeight(w.has_root(), w.root(), "root", &out.root),
-                         DecodeWeight(w.has_contact(), w.contact(), "contact", &out.contact),
-                         DecodeWeight(w.has_joint_angle(), w.joint_angle(), "joint_angle",
-                                      &out.joint_angle),
-                         DecodeWeight(w.has_smoothing(), w.smoothing(), "smoothing",
-                                      &out.smoothing)}) {
-    if (!s.ok()) return s;
-  }
+  SessionOptions& options = config->options;
+  DecodeWeight(w.has_interaction(), w.interaction(), &options.weights.interaction);
+  DecodeWeight(w.has_direction(), w.direction(), &options.weights.direction);
+  DecodeWeight(w.has_root(), w.root(), &options.weights.root);
+  DecodeWeight(w.has_contact(), w.contact(), &options.weights.contact);
+  DecodeWeight(w.has_joint_angle(), w.joint_angle(), &options.weights.joint_angle);
+  DecodeWeight(w.has_smoothing(), w.smoothing(), &options.weights.smoothness);
   if (in.label().size() > kMaxLabelBytes) {
     return SessionError("label", absl::StrCat(in.label().size(), " bytes is longer than ",
                                               kMaxLabelBytes));
@@ -144,24 +133,28 @@ absl::Status DecodeSession(const v1::SessionOpen& in, const CharacterRegistry& r
       return SessionError("frame_rate_hz",
                           absl::StrCat(in.frame_rate_hz(), " is outside 1..1000 (0: 30)"));
     }
-    config->frame_time_s = 1.0 / in.frame_rate_hz();
+    options.frame_time_s = 1.0 / in.frame_rate_hz();
   }
   if (in.penetration_guard_rounds() > static_cast<uint32_t>(kMaxGuardRounds)) {
     return SessionError(
         "penetration_guard_rounds",
         absl::StrCat(in.penetration_guard_rounds(), " is outside 0..", kMaxGuardRounds));
   }
-  config->guard_rounds = static_cast<int>(in.penetration_guard_rounds());
+  options.guard_rounds = static_cast<int>(in.penetration_guard_rounds());
   switch (in.interaction_falloff()) {
     case v1::CONTACT_FALLOFF:
-      config->paper_falloff = false;
+      options.interaction_falloff = InteractionFalloff::kContact;
       break;
     case v1::PAPER_FALLOFF:
-      config->paper_falloff = true;
+      options.interaction_falloff = InteractionFalloff::kPaper;
       break;
     default:
       return SessionError("interaction_falloff",
                           absl::StrCat("unknown value ", in.interaction_falloff()));
+  }
+  // The one check of the options, as the batch program's (the message names the field).
+  if (absl::Status s = options.Validate(); !s.ok()) {
+    return absl::InvalidArgumentError(absl::StrCat("session.", s.message()));
   }
 
   switch (in.overload_policy()) {

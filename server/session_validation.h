@@ -1,7 +1,8 @@
-// Validation of a Retarget stream's session message, once, when it opens (Ceres's
-// Options::IsValid style): character names resolved against the registry, weights checked,
-// the overload policy fixed. Errors name the field: INVALID_ARGUMENT for bad values,
-// NOT_FOUND for unknown characters.
+// Validation of a Retarget stream's session message, once, when it opens: character names
+// resolved against the registry, the message's settings applied to SessionOptions' defaults
+// (the batch program's too) and checked by SessionOptions::Validate, the overload policy
+// fixed. Errors name the field: INVALID_ARGUMENT for bad values, NOT_FOUND for unknown
+// characters.
 #pragma once
 
 #include "absl/status/status.h"

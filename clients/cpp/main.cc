@@ -5,8 +5,11 @@
 //               [--source-characters average_man average_woman] [--policy latest|queue]
 //               [--as-fast-as-possible] [--token-file F] [--tls-ca ca.pem] [--json]
 //
-// With --source-characters both tools use the same source bodies, and with --policy queue no
-// frame is dropped, so the output matches aura-retarget's on the same input.
+// A stream's session starts from the same options (core/retarget/session_options.h, the
+// penetration guard off unless --guard-rounds asks for it) as aura-retarget's, and the options
+// both programs take (--guard-rounds, --interaction-falloff) mean the same. So with
+// --source-characters (the same source bodies) and --policy queue (no frame dropped), the
+// same input and the same options give aura-retarget's output.
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -29,6 +32,7 @@ struct Flags {
   aura::client::ChannelConfig channel;
   std::vector<std::string> sources, targets, source_characters;
   double source_scale = 0, source_height = 0;
+  bool paced = false;  // the default; only excludes --as-fast-as-possible
   bool as_fast_as_possible = false;
   std::string policy = "latest";
   uint32_t queue_capacity = 0;
@@ -104,11 +108,7 @@ absl::Status WriteOutputs(const Flags& flags, const std::array<FetchedCharacter,
   return absl::OkStatus();
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  Flags flags;
-  CLI::App app{"aura-client: stream a two-person BVH pair through aura-server"};
+void AddFlags(CLI::App& app, Flags& flags) {
   app.add_option("--target", flags.channel.target, "server HOST:PORT")->required();
   app.add_option("--source", flags.sources, "the two source BVH files (actor A, actor B)")
       ->required()->expected(2)->check(CLI::ExistingFile);
@@ -120,8 +120,8 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--source-height", flags.source_height, "the actors' stature in metres")
       ->check(CLI::Range(0.5, 2.5));
-  bool paced = false;
-  CLI::Option* paced_flag = app.add_flag("--paced", paced, "send at the clip's frame rate (default)");
+  CLI::Option* paced_flag =
+      app.add_flag("--paced", flags.paced, "send at the clip's frame rate (default)");
   app.add_flag("--as-fast-as-possible", flags.as_fast_as_possible,
                "send as fast as gRPC flow control allows")->excludes(paced_flag);
   app.add_option("--policy", flags.policy,
@@ -137,8 +137,8 @@ int main(int argc, char** argv) {
   app.add_option("--deadline-s", flags.deadline_s, "deadline of the whole stream, seconds");
   app.add_option("--label", flags.label, "shown in the server's logs");
   app.add_option("--guard-rounds", flags.guard_rounds,
-                 "penetration guard rounds per frame on the server (0 = off; each costs about a "
-                 "frame's solve in close contact)")
+                 "penetration guard rounds per frame on the server (0 = off, as in aura-retarget; "
+                 "each costs about a frame's solve in close contact)")
       ->capture_default_str()
       ->check(CLI::Range(0, 4));
   app.add_option("--interaction-falloff", flags.falloff,
@@ -147,6 +147,76 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::IsMember({"contact", "paper"}));
   app.add_flag("--json", flags.json, "print the figures as JSON on stdout");
+}
+
+absl::StatusOr<std::array<FetchedCharacter, 2>> FetchTargets(
+    const Flags& flags, const aura::client::Connection& connection,
+    aura::v1::Retargeter::Stub& stub) {
+  std::array<FetchedCharacter, 2> targets;
+  for (int i = 0; i < 2; ++i) {
+    absl::StatusOr<FetchedCharacter> t = aura::client::FetchCharacter(connection, stub, flags.targets[i]);
+    if (!t.ok()) return t.status();
+    targets[i] = *std::move(t);
+  }
+  return targets;
+}
+
+// The session message, but for its sources (DescribeSources).
+aura::v1::SessionOpen SessionMessage(const Flags& flags, const aura::client::SourcePair& pair) {
+  aura::v1::SessionOpen session;
+  session.set_target_a(flags.targets[0]);
+  session.set_target_b(flags.targets[1]);
+  session.set_overload_policy(flags.policy == "queue" ? aura::v1::QUEUE : aura::v1::LATEST_ONLY);
+  session.set_queue_capacity(flags.queue_capacity);
+  session.set_label(flags.label);
+  session.set_frame_rate_hz(1.0 / pair.frame_time_s);
+  session.set_penetration_guard_rounds(flags.guard_rounds);
+  session.set_interaction_falloff(flags.falloff == "paper" ? aura::v1::PAPER_FALLOFF
+                                                           : aura::v1::CONTACT_FALLOFF);
+  return session;
+}
+
+aura::client::StreamPlan PlanOf(const Flags& flags, const aura::client::SourcePair& pair,
+                                int64_t source_frames) {
+  aura::client::StreamPlan plan;
+  plan.frames = source_frames;
+  if (flags.max_frames > 0) plan.frames = std::min(plan.frames, flags.max_frames);
+  plan.fps = flags.as_fast_as_possible ? 0 : 1.0 / pair.frame_time_s;
+  plan.deadline = std::chrono::milliseconds(static_cast<int64_t>(flags.deadline_s * 1e3));
+  plan.keep_poses = !flags.out_dir.empty();
+  plan.cancel_after = flags.cancel_after;
+  return plan;
+}
+
+// The stream's figures on stderr, and with --json on stdout.
+void PrintFigures(const Flags& flags, const aura::client::StreamOutcome& outcome) {
+  const aura::client::LatencySummary latency = aura::client::Summarize(outcome.latency_us);
+  const aura::client::LatencySummary solve = aura::client::Summarize(outcome.solve_us);
+  std::fprintf(stderr,
+               "aura-client: %lld sent, %lld answered, %llu dropped in %.2f s; latency p50 %.2f "
+               "ms, p95 %.2f, p99 %.2f, max %.2f; server solve p50 %.2f ms\n",
+               static_cast<long long>(outcome.sent), static_cast<long long>(outcome.received),
+               static_cast<unsigned long long>(outcome.frames_dropped), outcome.seconds,
+               latency.p50_ms, latency.p95_ms, latency.p99_ms, latency.max_ms, solve.p50_ms);
+  if (!flags.json) return;
+  nlohmann::json j = {
+      {"sent", outcome.sent},
+      {"received", outcome.received},
+      {"frames_dropped", outcome.frames_dropped},
+      {"guarded_vertices", outcome.guarded_vertices},
+      {"seconds", outcome.seconds},
+      {"status", outcome.status.ok() ? "OK" : std::string(outcome.status.ToString())},
+      {"latency", aura::client::ToJson(latency)},
+      {"server_solve", aura::client::ToJson(solve)}};
+  std::printf("%s\n", j.dump(2).c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Flags flags;
+  CLI::App app{"aura-client: stream a two-person BVH pair through aura-server"};
+  AddFlags(app, flags);
   CLI11_PARSE(app, argc, argv);
 
   absl::StatusOr<aura::client::Connection> connection = aura::client::Connection::Open(flags.channel);
@@ -159,24 +229,11 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "aura-client: source scale %.5f m per unit, %s\n", pair->scale_m_per_unit,
                pair->scale_rule.c_str());
 
-  std::array<FetchedCharacter, 2> targets;
-  for (int i = 0; i < 2; ++i) {
-    absl::StatusOr<FetchedCharacter> t = aura::client::FetchCharacter(*connection, *stub, flags.targets[i]);
-    if (!t.ok()) return Fail(t.status());
-    targets[i] = *std::move(t);
-  }
-  aura::v1::SessionOpen session;
-  session.set_target_a(flags.targets[0]);
-  session.set_target_b(flags.targets[1]);
-  session.set_overload_policy(flags.policy == "queue" ? aura::v1::QUEUE : aura::v1::LATEST_ONLY);
-  session.set_queue_capacity(flags.queue_capacity);
-  session.set_label(flags.label);
-  session.set_frame_rate_hz(1.0 / pair->frame_time_s);
-  session.set_penetration_guard_rounds(flags.guard_rounds);
-  session.set_interaction_falloff(flags.falloff == "paper" ? aura::v1::PAPER_FALLOFF
-                                                           : aura::v1::CONTACT_FALLOFF);
+  absl::StatusOr<std::array<FetchedCharacter, 2>> targets = FetchTargets(flags, *connection, *stub);
+  if (!targets.ok()) return Fail(targets.status());
+  aura::v1::SessionOpen session = SessionMessage(flags, *pair);
   std::array<aura::Skeleton, 2> source_skeletons;
-  if (absl::Status s = DescribeSources(flags, *connection, *stub, *pair, targets[0].family,
+  if (absl::Status s = DescribeSources(flags, *connection, *stub, *pair, (*targets)[0].family,
                                        &session, &source_skeletons);
       !s.ok()) {
     return Fail(s);
@@ -185,39 +242,16 @@ int main(int argc, char** argv) {
       aura::client::SourcePoses(*pair, source_skeletons);
   if (!sources.ok()) return Fail(sources.status());
 
-  aura::client::StreamPlan plan;
-  plan.frames = static_cast<int64_t>((*sources)[0].size());
-  if (flags.max_frames > 0) plan.frames = std::min(plan.frames, flags.max_frames);
-  plan.fps = flags.as_fast_as_possible ? 0 : 1.0 / pair->frame_time_s;
-  plan.deadline = std::chrono::milliseconds(static_cast<int64_t>(flags.deadline_s * 1e3));
-  plan.keep_poses = !flags.out_dir.empty();
-  plan.cancel_after = flags.cancel_after;
+  const aura::client::StreamPlan plan =
+      PlanOf(flags, *pair, static_cast<int64_t>((*sources)[0].size()));
   const aura::client::StreamOutcome outcome =
       aura::client::RunPoseStream(*connection, *stub, session, *sources, plan);
-
-  const aura::client::LatencySummary latency = aura::client::Summarize(outcome.latency_us);
-  const aura::client::LatencySummary solve = aura::client::Summarize(outcome.solve_us);
-  std::fprintf(stderr,
-               "aura-client: %lld sent, %lld answered, %llu dropped in %.2f s; latency p50 %.2f "
-               "ms, p95 %.2f, p99 %.2f, max %.2f; server solve p50 %.2f ms\n",
-               static_cast<long long>(outcome.sent), static_cast<long long>(outcome.received),
-               static_cast<unsigned long long>(outcome.frames_dropped), outcome.seconds,
-               latency.p50_ms, latency.p95_ms, latency.p99_ms, latency.max_ms, solve.p50_ms);
-  if (flags.json) {
-    nlohmann::json j = {
-        {"sent", outcome.sent},
-        {"received", outcome.received},
-        {"frames_dropped", outcome.frames_dropped},
-        {"guarded_vertices", outcome.guarded_vertices},
-        {"seconds", outcome.seconds},
-        {"status", outcome.status.ok() ? "OK" : std::string(outcome.status.ToString())},
-        {"latency", aura::client::ToJson(latency)},
-        {"server_solve", aura::client::ToJson(solve)}};
-    std::printf("%s\n", j.dump(2).c_str());
-  }
+  PrintFigures(flags, outcome);
   if (!outcome.status.ok()) return Fail(outcome.status);
   if (plan.keep_poses) {
-    if (absl::Status s = WriteOutputs(flags, targets, outcome, pair->frame_time_s); !s.ok()) return Fail(s);
+    if (absl::Status s = WriteOutputs(flags, *targets, outcome, pair->frame_time_s); !s.ok()) {
+      return Fail(s);
+    }
   }
   return 0;
 }

@@ -53,8 +53,33 @@ std::vector<int> PoissonDiskSubset(const Vertices& V, const std::vector<int>& ca
   return out;
 }
 
+namespace {
+
+QueryVerticesPtr ChooseQueryVertices(const AuraMesh& aura,
+                                     const std::array<CollisionPart, kNumBodyParts>& parts,
+                                     const QuerySpacing& spacing) {
+  auto out = std::make_shared<QueryVertices>();
+  out->spacing = spacing;
+  for (int p = 0; p < kNumBodyParts; ++p) {
+    const bool hand = p == kPartLeftHand || p == kPartRightHand;
+    out->parts[p] = PoissonDiskSubset(aura.V, parts[p].skin_vertices,
+                                      hand ? spacing.hand_m : spacing.body_m);
+  }
+  return out;
+}
+
+}  // namespace
+
+QueryVerticesPtr QueryVerticesFor(const CharacterModel& model, const CollisionModel& collision,
+                                  const QuerySpacing& spacing) {
+  if (collision.query_vertices && collision.query_vertices->spacing == spacing) {
+    return collision.query_vertices;
+  }
+  return ChooseQueryVertices(model.aura, collision.parts, spacing);
+}
+
 CollisionModelPtr BuildCollisionModel(const CharacterModel& model,
-                                      const CollisionModelOptions& options) {
+                                      const QuerySpacing& spacing) {
   const AuraMesh& aura = model.aura;
   assert(aura.num_skin_vertices > 0 && aura.num_skin_vertices <= aura.NumVertices());
   assert(static_cast<int>(aura.vertex_part.size()) == aura.NumVertices() &&
@@ -91,12 +116,7 @@ CollisionModelPtr BuildCollisionModel(const CharacterModel& model,
     part.aura_vertices.erase(std::unique(part.aura_vertices.begin(), part.aura_vertices.end()),
                              part.aura_vertices.end());
   }
-  for (int p = 0; p < kNumBodyParts; ++p) {
-    CollisionPart& part = out->parts[p];
-    const bool hand = p == kPartLeftHand || p == kPartRightHand;
-    part.query_vertices = PoissonDiskSubset(
-        aura.V, part.skin_vertices, hand ? options.hand_query_spacing_m : options.query_spacing_m);
-  }
+  out->query_vertices = ChooseQueryVertices(aura, out->parts, spacing);
 
   std::vector<Eigen::AlignedBox3d> boxes;
   for (CollisionPart& part : out->parts) {

@@ -28,9 +28,6 @@ struct CollisionPart {
   // Skin vertex indices (rows [0, num_skin_vertices) of aura.V) whose vertex_part is this
   // part, increasing. These are what the part's inner cylinder bounds.
   std::vector<int> skin_vertices;
-  // The subset of skin_vertices that the frame path locates in the partner's aura
-  // (CollisionModelOptions), increasing.
-  std::vector<int> query_vertices;
   // Every aura vertex of `tets` (rows of aura.V), increasing: what posing this part's
   // sub-mesh has to skin.
   std::vector<int> aura_vertices;
@@ -49,6 +46,30 @@ struct CollisionPart {
   double max_signed_distance_m = 0;
 };
 
+// Which skin vertices the frame path locates in the partner's aura: an evenly spread subset,
+// no two chosen vertices closer than the spacing at rest (metres; greedy Poisson-disk in vertex
+// order). The solve uses at most a few hundred points a frame
+// (SessionOptions::max_ik_constraints) while a close embrace holds thousands, so querying all
+// ~7k vertices mostly buys constraints that are dropped; 3 cm keeps about a third of the skin
+// (every 6 cm^2 one point) and the narrow phase costs that much less. The hands are sampled
+// finer: their contacts (a handshake, a hand on a shoulder) cover a few square centimetres,
+// and the fingers are only 2 cm thick. 0: every vertex, as in the paper. A session chooses its
+// spacing (SessionOptions::query_spacing); this is its default.
+struct QuerySpacing {
+  double body_m = 0.03;
+  double hand_m = 0.015;  // the two hand parts
+  bool operator==(const QuerySpacing&) const = default;
+};
+
+// The skin vertices located at one spacing: per body part, the subset of
+// CollisionPart::skin_vertices kept by PoissonDiskSubset, increasing.
+struct QueryVertices {
+  QuerySpacing spacing;
+  std::array<std::vector<int>, kNumBodyParts> parts;
+};
+
+using QueryVerticesPtr = std::shared_ptr<const QueryVertices>;
+
 struct CollisionModel {
   std::array<CollisionPart, kNumBodyParts> parts;
   // Face neighbours of every aura tet (the whole mesh, across parts), for the narrow
@@ -63,28 +84,24 @@ struct CollisionModel {
   int num_tets = 0;
   // Largest part tet count, so workspaces can size per-part buffers.
   int max_part_tets = 0;
+  // The query vertices at the spacing the model was built with (by default QuerySpacing{}),
+  // so that sessions at that spacing share them (QueryVerticesFor).
+  QueryVerticesPtr query_vertices;
 };
 
 using CollisionModelPtr = std::shared_ptr<const CollisionModel>;
 
-struct CollisionModelOptions {
-  // Interaction points come from an evenly spread subset of the skin: no two chosen vertices
-  // closer than this at rest (metres; greedy Poisson-disk in vertex order). The solve uses at
-  // most a few hundred points a frame (SessionOptions::max_ik_constraints) while a close
-  // embrace holds thousands, so querying all ~7k vertices mostly buys constraints that are
-  // dropped; 3 cm keeps about a third of the skin (every 6 cm^2 one point) and the narrow
-  // phase costs that much less. 0: every vertex, as in the paper.
-  double query_spacing_m = 0.03;
-  // The hands are sampled finer: their contacts (a handshake, a hand on a shoulder) cover a
-  // few square centimetres, and the fingers are only 2 cm thick. 0: every hand vertex.
-  double hand_query_spacing_m = 0.015;
-};
-
 // Builds the part lists and rest trees of `model.aura` (V, T, num_skin_vertices,
-// rest_signed_distance, vertex_part and tet_part must be filled; asserts otherwise).
-// Allocates; call once per character at load.
+// rest_signed_distance, vertex_part and tet_part must be filled; asserts otherwise) and the
+// query vertices at `spacing`. Allocates; call once per character at load.
 CollisionModelPtr BuildCollisionModel(const CharacterModel& model,
-                                      const CollisionModelOptions& options = {});
+                                      const QuerySpacing& spacing = {});
+
+// The query vertices of `model` (whose collision data is `collision`) at `spacing`: the
+// collision model's own when its spacing matches (shared, nothing computed), else a new
+// subset (allocates; call when a session opens).
+QueryVerticesPtr QueryVerticesFor(const CharacterModel& model, const CollisionModel& collision,
+                                  const QuerySpacing& spacing);
 
 // The vertices of `candidates` (increasing) kept by a greedy Poisson-disk pass at
 // `spacing_m` over their positions in V (rows): a vertex is kept unless an earlier kept one

@@ -91,9 +91,12 @@ class CollisionWorkspace {
   // none); sized on the first frame.
   std::array<std::vector<TetHit>, 2> hits;
   std::array<std::vector<int>, 2> previous_tet;
-  // [d]: the query vertices (collision_model.h) of character d whose part the broad phase
-  // paired with any aura part (the only ones that can be hit), and those of them that the
-  // walks did not place (they query the trees).
+  // [d]: the skin vertices of character d that are located (collision_model.h); null: its
+  // collision model's own. A session sets them once, at its spacing.
+  std::array<QueryVerticesPtr, 2> query_vertices;
+  // [d]: those of the query vertices of character d whose part the broad phase paired with
+  // any aura part (the only ones that can be hit), and those of them that the walks did not
+  // place (they query the trees).
   std::array<std::vector<int>, 2> candidates;
   std::array<std::vector<int>, 2> unplaced;
   CollisionStats stats;

@@ -12,20 +12,9 @@
 #include <nlohmann/json.hpp>
 
 #include "absl/status/statusor.h"
-#include "core/collision/collision_model.h"
 #include "core/retarget/session_options.h"
 
 namespace aura {
-
-// The batch program's session defaults: the streaming ones plus two rounds of the penetration
-// guard (session_options.h), since converting a clip can spend the milliseconds that a live
-// stream cannot. On the four generated scenes onto three target pairs they take the deepest
-// target penetration of the hugs from 2.9-5.2 cm to 1.8-4.0 cm.
-inline SessionOptions BatchSessionOptions() {
-  SessionOptions options;
-  options.guard_rounds = 2;
-  return options;
-}
 
 struct BatchRequest {
   // Actor A, actor B, in one shared world frame: two BVH files, or two joint-position CSV
@@ -44,9 +33,10 @@ struct BatchRequest {
   double source_height_m = 0;
   int max_frames = 0;   // 0: all
   int frame_step = 1;   // use every n-th source frame
-  SessionOptions session = BatchSessionOptions();
-  // Which source skin vertices are located in the partner's aura (collision_model.h).
-  CollisionModelOptions collision;
+  // The session's options, at the defaults a stream gets too (session_options.h), so the
+  // same input and options give the same output either way. frame_time_s is the clips'
+  // (times frame_step) and measure_interaction_error is on whatever they say.
+  SessionOptions session;
 };
 
 struct BatchResult {

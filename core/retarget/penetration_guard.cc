@@ -20,9 +20,11 @@ constexpr double kSearchM = 0.08;
 }  // namespace
 
 PenetrationGuard::PenetrationGuard(const std::array<RuntimeCharacter, 2>& targets,
-                                   const PenetrationGuardOptions& options)
+                                   const SessionOptions& options)
     : targets_(targets),
-      options_(options),
+      tolerance_m_(options.penetration_tolerance_m),
+      lift_m_(options.guard_lift_m),
+      max_per_target_(options.guard_max_per_target),
       trees_{*targets[0].collision->rest_skin_tree, *targets[1].collision->rest_skin_tree} {
   for (int i = 0; i < 2; ++i) {
     const int n = static_cast<int>(targets_[i].model->body.skin.V.rows());
@@ -107,17 +109,17 @@ int PenetrationGuard::Find(const std::array<SkinningTransforms, 2>& world_from_r
         }
         last_point = c.point;
         have_last = true;
-        if (sd < -options_.tolerance_m) depth[v] = -sd;
+        if (sd < -tolerance_m_) depth[v] = -sd;
       }
     });
     inside_.clear();
     for (int v = 0; v < n; ++v) {
       if (depth[v] != kOutside) inside_.push_back(v);
     }
-    if (static_cast<int>(inside_.size()) > options_.max_per_target) {
-      std::nth_element(inside_.begin(), inside_.begin() + options_.max_per_target, inside_.end(),
+    if (static_cast<int>(inside_.size()) > max_per_target_) {
+      std::nth_element(inside_.begin(), inside_.begin() + max_per_target_, inside_.end(),
                        [&](int a, int b) { return depth[a] > depth[b]; });
-      inside_.resize(options_.max_per_target);
+      inside_.resize(max_per_target_);
     }
     const AuraMesh& partner_aura = targets_[1 - i].model->aura;
     const std::vector<SkinFaceTet>& face_tets = targets_[1 - i].collision->skin_face_tets;
@@ -127,7 +129,7 @@ int PenetrationGuard::Find(const std::array<SkinningTransforms, 2>& world_from_r
       const int face = closest[v].face;
       if (face_tets[face].tet < 0) continue;  // a pruned gap: no aura point to name
       const AuraPoint p = AuraPointOnSkinFace(partner_aura, face_tets[face], closest[v].barycentric,
-                                              options_.lift_m);
+                                              lift_m_);
       // Zero for a collapsed face: that constraint is the two-sided one.
       out->push_back(
           ik::InteractionConstraint{i, v, p.tet, p.barycentric, weight, partner.FaceNormal(face)});

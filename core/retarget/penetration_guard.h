@@ -30,29 +30,21 @@
 #include "core/geometry/triangle_tree.h"
 #include "core/ik/ik_types.h"
 #include "core/retarget/runtime_character.h"
+#include "core/retarget/session_options.h"
 #include "core/skinning/skin_weights.h"
 
 namespace aura {
 
-struct PenetrationGuardOptions {
-  // Skin this shallow inside the partner is contact, not penetration: touching skins overlap
-  // by a few millimetres in the source clips too.
-  double tolerance_m = 0.003;
-  // The constraint's point lies this far outside the partner's skin.
-  double lift_m = 0.002;
-  // Deepest vertices kept per target and frame.
-  int max_per_target = 256;
-};
-
 class PenetrationGuard {
  public:
-  PenetrationGuard(const std::array<RuntimeCharacter, 2>& targets,
-                   const PenetrationGuardOptions& options);
+  // Reads the session's penetration_tolerance_m (shallower is contact), guard_lift_m (the
+  // constraint's point lies this far outside the partner's skin) and guard_max_per_target.
+  PenetrationGuard(const std::array<RuntimeCharacter, 2>& targets, const SessionOptions& options);
 
   // world_from_rest: both targets' skinning transforms at the solved poses. Poses both skins,
   // refits their trees and appends to *out one constraint (weight `weight`) per penetrating
-  // skin vertex (the deepest max_per_target of each target); returns how many. Allocation-free once
-  // *out has the capacity of 2 * max_per_target more.
+  // skin vertex (the deepest guard_max_per_target of each target); returns how many. Allocation-free once
+  // *out has the capacity of 2 * guard_max_per_target more.
   int Find(const std::array<SkinningTransforms, 2>& world_from_rest, double weight,
            std::vector<ik::InteractionConstraint>* out);
 
@@ -63,7 +55,9 @@ class PenetrationGuard {
 
  private:
   std::array<RuntimeCharacter, 2> targets_;
-  PenetrationGuardOptions options_;
+  double tolerance_m_;
+  double lift_m_;
+  int max_per_target_;
   std::array<TriangleTree, 2> trees_;
   std::array<Vertices, 2> skin_;
   // Per target and body part (aura vertex_part), the box of its posed skin vertices.

@@ -21,33 +21,13 @@ ik::IkCharacter IkCharacterOf(const CharacterModel& m) {
                          m.aura.V,        m.aura.T,      m.aura.weights};
 }
 
-bool IsFingerJoint(int joint) { return joint >= kLeftIndex1; }
-
-// Skin in skin shallower than this is contact, not penetration: touching skins overlap by a
-// few millimetres in the source clips too, and pushing those apart costs contact.
-constexpr double kPenetrationToleranceM = 0.003;
-
-ik::IkOptions IkOptionsFor(const SessionOptions& options) {
-  ik::IkOptions ik;
-  ik.weights = options.weights;
-  if (options.method == RetargetMethod::kNoSpatial) ik.weights.interaction = 0;
-  ik.lm.max_iterations = options.max_iterations;
-  ik.lm.function_tolerance = options.function_tolerance;
-  if (!options.solve_fingers) {
-    for (auto& character : ik.optimize_joint) {
-      for (int j = 0; j < kNumJoints; ++j) character[j] = !IsFingerJoint(j);
-    }
-  }
-  return ik;
-}
-
 }  // namespace
 
 absl::StatusOr<std::unique_ptr<RetargetSession>> RetargetSession::Create(
     std::array<RuntimeCharacter, 2> sources, std::array<RuntimeCharacter, 2> targets,
     const SessionOptions& options) {
-  if (std::string err = options.Validate(); !err.empty()) {
-    return absl::InvalidArgumentError(absl::StrCat("session options: ", err));
+  if (absl::Status s = options.Validate(); !s.ok()) {
+    return absl::InvalidArgumentError(absl::StrCat("session options: ", s.message()));
   }
   for (int i = 0; i < 2; ++i) {
     for (const auto& [what, c] : {std::pair{"source", &sources[i]}, {"target", &targets[i]}}) {
@@ -86,9 +66,12 @@ RetargetSession::RetargetSession(std::array<RuntimeCharacter, 2> sources,
       contact_detectors_{
           FootContactDetector(sources_[0].model->body.skeleton, options.foot_contact),
           FootContactDetector(sources_[1].model->body.skeleton, options.foot_contact)} {
-  const ik::IkOptions ik_options = IkOptionsFor(options_);
+  const ik::IkOptions ik_options = options_.IkSolverOptions();
   for (int i = 0; i < 2; ++i) {
     posed_sources_[i] = std::make_unique<PosedCharacter>(sources_[i].collision);
+    // The sources' skins are the ones located in the partner's aura.
+    collision_.query_vertices[i] =
+        QueryVerticesFor(*sources_[i].model, *sources_[i].collision, options_.query_spacing);
     posed_targets_[i] = std::make_unique<PosedCharacter>(targets_[i].collision);
     const Skeleton& s = sources_[i].model->body.skeleton;
     const Skeleton& t = targets_[i].model->body.skeleton;
@@ -102,12 +85,11 @@ RetargetSession::RetargetSession(std::array<RuntimeCharacter, 2> sources,
     ik_ = std::make_unique<ik::TwoCharacterIk>(IkCharacterOf(*targets_[0].model),
                                                IkCharacterOf(*targets_[1].model), ik_options);
   }
-  // Each guard round appends at most max_per_target constraints per target.
+  // Each guard round appends at most guard_max_per_target constraints per target.
   int guard_constraints = 0;
   if (options_.method == RetargetMethod::kAura && options_.guard_rounds > 0) {
-    const PenetrationGuardOptions guard;
-    guard_ = std::make_unique<PenetrationGuard>(targets_, guard);
-    guard_constraints = 2 * guard.max_per_target * options_.guard_rounds;
+    guard_ = std::make_unique<PenetrationGuard>(targets_, options_);
+    guard_constraints = 2 * options_.guard_max_per_target * options_.guard_rounds;
   }
   points_.reserve(options_.max_interaction_points);
   constraints_.reserve(options_.max_interaction_points + guard_constraints);
@@ -304,7 +286,7 @@ int RetargetSession::ReweightPenetratingConstraints() {
     // The aura's rest distance to the skin is linear over the tet: below zero is inside.
     double sd = 0;
     for (int k = 0; k < 4; ++k) sd += b[k] * aura.rest_signed_distance[aura.T(c.partner_tet, k)];
-    if (sd < -kPenetrationToleranceM) {
+    if (sd < -options_.penetration_tolerance_m) {
       c.weight = std::max(c.weight, mean_weight) * options_.penetration_reweight;
       ++inside;
     }

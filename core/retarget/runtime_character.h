@@ -14,10 +14,11 @@ struct RuntimeCharacter {
   CollisionModelPtr collision;
 };
 
-inline RuntimeCharacter MakeRuntimeCharacter(CharacterModelPtr model,
-                                             const CollisionModelOptions& options = {}) {
+// The collision model holds the query vertices at the default spacing; a session at another
+// spacing chooses its own when it opens (SessionOptions::query_spacing).
+inline RuntimeCharacter MakeRuntimeCharacter(CharacterModelPtr model) {
   RuntimeCharacter c{std::move(model), nullptr};
-  c.collision = BuildCollisionModel(*c.model, options);
+  c.collision = BuildCollisionModel(*c.model);
   return c;
 }
 

@@ -1,9 +1,14 @@
-// Options of a retargeting session (one two-person stream or batch run). Validate once with
-// Validate() when the session opens; the per-frame path never checks them again.
+// Options of a retargeting session (one two-person stream or batch run): every setting a
+// session's output depends on, with its default, so that the batch program (aura-retarget) and
+// a stream (aura-server) given the same input and the same options give the same output. Both
+// start from these defaults. Validate once with Validate() when the session opens; the
+// per-frame path never checks them again.
 #pragma once
 
 #include <string>
 
+#include "absl/status/status.h"
+#include "core/collision/collision_model.h"
 #include "core/collision/interaction_points.h"
 #include "core/ik/ik_types.h"
 #include "core/retarget/foot_contact.h"
@@ -56,25 +61,41 @@ struct SessionOptions {
   // (every third point) rather than 600 (every second) costs about 10% less CPU per frame for
   // the same contact (0.995 vs 0.996) and penetration (2.92 vs 2.87 cm).
   int max_ik_constraints = 400;
+  // Skin of one target less than this deep inside the other is contact, not penetration
+  // (metres): touching skins overlap by a few millimetres in the source clips too, and pushing
+  // those apart costs contact. Read by penetration_reweight and the guard below.
+  double penetration_tolerance_m = 0.003;
   // Contacts the solve pushed through the partner: after the solve, each Es constraint whose
-  // target skin vertex lies more than 3 mm below the partner target's skin (by the aura's rest
-  // signed distance, linear over the constraint's tet at the solved poses) gets the weight
-  // max(w, mean w) times this, and the frame is solved again, warm-started. A least-squares
-  // compromise otherwise lets a hand sink a centimetre or two into a bigger partner as it
-  // arrives or leaves. It trades contact for depth (a handshake onto short + thin: contact
-  // 0.955 -> 0.90, penetration 1.07 -> 0.90 cm at 8), so it is off by default. 1: off.
+  // target skin vertex lies more than penetration_tolerance_m below the partner target's skin
+  // (by the aura's rest signed distance, linear over the constraint's tet at the solved poses)
+  // gets the weight max(w, mean w) times this, and the frame is solved again, warm-started. A
+  // least-squares compromise otherwise lets a hand sink a centimetre or two into a bigger
+  // partner as it arrives or leaves. It trades contact for depth (a handshake onto short +
+  // thin: contact 0.955 -> 0.90, penetration 1.07 -> 0.90 cm at 8), so it is off by default.
+  // 1: off.
   double penetration_reweight = 1.0;
   // Re-solves per frame at most (each reweights what is still inside).
   int penetration_rounds = 1;
-  // Target skin vertices the solve left inside the other target (penetration_guard.h): each
-  // gets a one-sided constraint out to the closest point of the partner's skin, and the frame
-  // is solved again, warm-started, at most this many times. Aura method only. Off (0) by
-  // default for streaming: in a close hug each round costs about as much as the rest of the
-  // frame (the inside test of a few thousand skin vertices, then a second solve); the batch
-  // program runs two (BatchSessionOptions).
+  // Target skin vertices the solve left more than penetration_tolerance_m inside the other
+  // target (penetration_guard.h): each gets a one-sided constraint out to the closest point of
+  // the partner's skin, and the frame is solved again, warm-started, at most this many times.
+  // Aura method only. Off (0) by default, in the batch program as in a stream: in a close hug
+  // each round costs about as much as the rest of the frame (the inside test of a few thousand
+  // skin vertices, then a second solve), which a live stream cannot afford. Converting a clip
+  // can: `aura-retarget --guard-rounds 2` (and a stream's SessionOpen.penetration_guard_rounds)
+  // asks for it. On the four generated scenes onto three target pairs, 2 rounds take the
+  // deepest target penetration of the hugs from 2.9-5.2 cm to 1.8-4.0 cm.
   int guard_rounds = 0;
   // Those constraints' weight: this times the frame's mean Es constraint weight.
   double guard_weight = 4.0;
+  // Their point lies this far outside the partner's skin, metres.
+  double guard_lift_m = 0.002;
+  // Deepest vertices given a constraint per target and round.
+  int guard_max_per_target = 256;
+  // Which source skin vertices are located in the partner's aura (collision_model.h). The
+  // default subset is precomputed with each character's collision model; another spacing is
+  // chosen when the session opens.
+  QuerySpacing query_spacing;
   // Solve the finger joints too. Off: they follow the source's finger rotations, which cuts
   // the unknowns from 318 to 138 (the dense solve is ~10x cheaper).
   bool solve_fingers = false;
@@ -82,8 +103,13 @@ struct SessionOptions {
   // interaction error); costs one more skinning pass per frame.
   bool measure_interaction_error = false;
 
-  // "" if usable, else what is wrong, naming the field.
-  std::string Validate() const;
+  // OK if usable, else INVALID_ARGUMENT naming the field at fault.
+  absl::Status Validate() const;
+
+  // The options of the session's Levenberg-Marquardt solve (two_character_ik.h): `weights`
+  // (Es off for kNoSpatial), `max_iterations`, `function_tolerance`, and the finger joints
+  // frozen unless `solve_fingers`; everything else at ik::IkOptions' defaults.
+  ik::IkOptions IkSolverOptions() const;
 };
 
 }  // namespace aura

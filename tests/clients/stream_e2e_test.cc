@@ -90,9 +90,8 @@ TEST_F(StreamE2eTest, StreamedClipMatchesBatchRetarget) {
   const int batch = RunProgram({AURA_RETARGET_BIN, "--source", scene_[0], scene_[1], "--targets",
                                 "tall", "short", "--assets", AURA_TEST_CAST_DIR, "--out",
                                 dir + "/batch", "--source-characters", "average_man",
-                                "average_woman", "--threads", "2", "--quiet",
-                                // Streams run without the batch program's penetration guard.
-                                "--guard-rounds", "0"},
+                                // Both at the session defaults (the guard off).
+                                "average_woman", "--threads", "2", "--quiet"},
                                dir + "/batch.log", seconds(300));
   ASSERT_EQ(batch, 0) << ReadFile(dir + "/batch.log");
 

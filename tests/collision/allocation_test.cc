@@ -21,7 +21,7 @@ namespace {
 using V3 = Eigen::Vector3d;
 
 // The slabs' 1 cm grid is finer than the default query spacing: locate every vertex.
-const CollisionModelOptions kEveryVertex{0, 0};
+const QuerySpacing kEveryVertex{0, 0};
 
 // Two facing slabs whose auras hold each other's skin: every skin vertex of both is an
 // interaction point (the worst case for the narrow phase and the output).

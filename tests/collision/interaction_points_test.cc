@@ -182,7 +182,7 @@ TEST(InteractionPointsTest, RotatingThePartnerMovesTheTargetPointWithIt) {
 // scratch finds, each in a tet that holds it; Reset makes the next frame start from scratch.
 TEST(InteractionPointsTest, WalkingFromThePreviousTetsFindsTheSamePoints) {
   const CharacterModel slab = testing_collision::MakeSlabCharacter(12, 3, 0.02);
-  const CollisionModelOptions every_vertex{0, 0};
+  const QuerySpacing every_vertex{0, 0};
   PosedCharacter pa(BuildCollisionModel(slab, every_vertex));
   PosedCharacter pb(BuildCollisionModel(slab, every_vertex));
   CollisionWorkspace coherent, scratch(kDefaultMaxInteractionPoints, /*temporal_coherence=*/false);
@@ -247,7 +247,11 @@ TEST(InteractionPointsTest, QueryVerticesAreAnEvenlySpacedCover) {
   }
   // The model's default keeps such a subset per part; the test characters' parts hold them.
   const CollisionModelPtr model = BuildCollisionModel(slab);
-  EXPECT_EQ(model->parts[kPartPelvis].query_vertices, kept);
+  EXPECT_EQ(model->query_vertices->parts[kPartPelvis], kept);
+  // A session at the model's spacing shares its subset; at another it gets its own.
+  EXPECT_EQ(QueryVerticesFor(slab, *model, QuerySpacing{}), model->query_vertices);
+  EXPECT_EQ(QueryVerticesFor(slab, *model, QuerySpacing{0, 0})->parts[kPartPelvis],
+            model->parts[kPartPelvis].skin_vertices);
 }
 
 }  // namespace

@@ -65,8 +65,8 @@ std::array<SkinningTransforms, 2> TransformsOf(const std::array<RuntimeCharacter
 // partner, and each constraint's point lies just outside the partner.
 TEST(PenetrationGuard, FindsTheVerticesInsideThePartnerAndPointsJustOutsideIt) {
   const std::array<RuntimeCharacter, 2> c = {Character("average_man"), Character("heavy")};
-  PenetrationGuardOptions options;
-  options.max_per_target = 4096;  // every one, to compare with the independent test
+  SessionOptions options;
+  options.guard_max_per_target = 4096;  // every one, to compare with the independent test
   PenetrationGuard guard(c, options);
   std::vector<ik::InteractionConstraint> constraints;
 
@@ -101,7 +101,7 @@ TEST(PenetrationGuard, FindsTheVerticesInsideThePartnerAndPointsJustOutsideIt) {
     EXPECT_EQ(k.weight, 0.5);
     const Eigen::Vector3d x = skin[k.character].row(k.skin_vertex).transpose();
     EXPECT_GT(tree[partner]->WindingNumber(x), 0.5) << "vertex " << k.skin_vertex << " is outside";
-    EXPECT_LT(tree[partner]->SignedDistance(x), -options.tolerance_m);
+    EXPECT_LT(tree[partner]->SignedDistance(x), -options.penetration_tolerance_m);
     // The constraint's point, in the partner's posed aura (eq. 7), is just off its skin.
     const AuraMesh& aura = c[partner].model->aura;
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
@@ -147,9 +147,9 @@ TEST(PenetrationGuard, FindsTheVerticesInsideThePartnerAndPointsJustOutsideIt) {
 // nothing.
 TEST(PenetrationGuard, SteadyStateFramesAllocateNothing) {
   const std::array<RuntimeCharacter, 2> c = {Character("average_man"), Character("heavy")};
-  PenetrationGuard guard(c, PenetrationGuardOptions{});
+  PenetrationGuard guard(c, SessionOptions{});
   std::vector<ik::InteractionConstraint> constraints;
-  constraints.reserve(2 * PenetrationGuardOptions{}.max_per_target);
+  constraints.reserve(2 * SessionOptions{}.guard_max_per_target);
   std::array<Pose, 2> poses = {Pose::Rest(c[0].model->body.skeleton),
                                Pose::Rest(c[1].model->body.skeleton)};
   poses[1].local_rotations[kPelvis] = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY());

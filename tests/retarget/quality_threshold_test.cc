@@ -55,11 +55,15 @@ std::string SceneDir(scene::SceneKind kind) {
   return dirs.emplace(kind, dir.string()).first->second;
 }
 
+// The bars hold for the program's guarded runs (aura-retarget --guard-rounds 2): the guard is
+// off by default, as in a stream.
+constexpr int kGuardRounds = 2;
+
 nlohmann::json Retarget(scene::SceneKind kind, const std::array<std::string, 2>& targets,
                         RetargetMethod method,
                         double penetration_reweight = SessionOptions{}.penetration_reweight,
                         const std::string& extension = ".bvh",
-                        int guard_rounds = BatchSessionOptions().guard_rounds) {
+                        int guard_rounds = kGuardRounds) {
   const std::string dir = SceneDir(kind);
   BatchRequest request;
   request.sources = {dir + "/a" + extension, dir + "/b" + extension};
@@ -129,14 +133,15 @@ TEST(PenetrationReweightTest, HoldsTheHandOutOfThePartnersShoulder) {
   ExpectShallowerWithContactKept(on, off, "the reweighting");
 }
 
-// The penetration guard (penetration_guard.h, on in batch) on the shoulder rub onto tall +
+// The penetration guard (penetration_guard.h, kGuardRounds rounds) on the shoulder rub onto tall +
 // heavy, where the tall hand sinks into the heavy shoulder without it: shallower with it, the
 // contact kept.
 TEST(PenetrationGuardTest, PushesTheHandOutOfThePartnersShoulder) {
   const std::array<std::string, 2> targets = {"tall", "heavy"};
   const double reweight_off = SessionOptions{}.penetration_reweight;
   const nlohmann::json on =
-      Retarget(scene::SceneKind::kShoulderRub, targets, RetargetMethod::kAura, reweight_off, ".bvh", 2);
+      Retarget(scene::SceneKind::kShoulderRub, targets, RetargetMethod::kAura, reweight_off, ".bvh",
+               kGuardRounds);
   const nlohmann::json off =
       Retarget(scene::SceneKind::kShoulderRub, targets, RetargetMethod::kAura, reweight_off, ".bvh", 0);
   ExpectShallowerWithContactKept(on, off, "the guard");

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/retarget/batch_retarget.h"
 #include "tests/server/test_server.h"
 
 namespace aura::server {
@@ -33,15 +34,25 @@ TEST(SessionValidation, AcceptsAndAppliesDefaults) {
   EXPECT_EQ(c.targets[0]->body.name, "alice");
   EXPECT_EQ(c.targets[1]->body.name, "bob");
   EXPECT_EQ(c.sources[0].character->body.name, "alice");
-  EXPECT_EQ(c.weights.interaction, 3.0);
-  EXPECT_EQ(c.weights.direction, 1.0);
-  EXPECT_EQ(c.weights.root, 0.3);
-  EXPECT_EQ(c.weights.contact, 0.5);
-  EXPECT_EQ(c.weights.joint_angle, 0.1);
-  EXPECT_EQ(c.weights.smoothing, 0.0);
+  EXPECT_EQ(c.options.weights.interaction, 3.0);
+  EXPECT_EQ(c.options.weights.direction, 1.0);
+  EXPECT_EQ(c.options.weights.root, 0.3);
+  EXPECT_EQ(c.options.weights.contact, 0.5);
+  EXPECT_EQ(c.options.weights.joint_angle, 0.1);
+  EXPECT_EQ(c.options.weights.smoothness, 0.0);
   EXPECT_EQ(p.overload, StreamPolicy::Overload::kLatestOnly);
   EXPECT_EQ(p.queue_capacity, 1);
-  EXPECT_DOUBLE_EQ(c.frame_time_s, 1.0 / 30);
+  EXPECT_DOUBLE_EQ(c.options.frame_time_s, 1.0 / 30);
+  // A stream starts from the batch program's defaults, so the same input and options give the
+  // same output either way.
+  const SessionOptions batch = BatchRequest{}.session;
+  EXPECT_EQ(c.options.guard_rounds, batch.guard_rounds);
+  EXPECT_EQ(c.options.guard_rounds, 0);
+  EXPECT_EQ(c.options.max_iterations, batch.max_iterations);
+  EXPECT_EQ(c.options.function_tolerance, batch.function_tolerance);
+  EXPECT_EQ(c.options.query_spacing, batch.query_spacing);
+  EXPECT_EQ(c.options.interaction_falloff, batch.interaction_falloff);
+  EXPECT_EQ(c.options.max_ik_constraints, batch.max_ik_constraints);
 }
 
 TEST(SessionValidation, QueuePolicyCapacity) {
@@ -81,12 +92,12 @@ TEST(SessionValidation, WeightsMustBeFiniteAndNonNegative) {
   Expect(s, absl::StatusCode::kInvalidArgument, "session.weights.direction: -1 is not a weight");
   s = SessionRequest().session();
   s.mutable_weights()->set_smoothing(std::nan(""));
-  Expect(s, absl::StatusCode::kInvalidArgument, "session.weights.smoothing: nan");
+  Expect(s, absl::StatusCode::kInvalidArgument, "session.weights.smoothness: nan");
   s = SessionRequest().session();
   s.mutable_weights()->set_interaction(0);  // explicit zero is a choice, not "unset"
   SessionConfig c;
   ASSERT_TRUE(Decode(s, &c).ok());
-  EXPECT_EQ(c.weights.interaction, 0);
+  EXPECT_EQ(c.options.weights.interaction, 0);
 }
 
 TEST(SessionValidation, SkeletonDescriptions) {
@@ -127,7 +138,7 @@ TEST(SessionValidation, FrameRate) {
   s.set_frame_rate_hz(120);
   SessionConfig c;
   ASSERT_TRUE(Decode(s, &c).ok());
-  EXPECT_DOUBLE_EQ(c.frame_time_s, 1.0 / 120);
+  EXPECT_DOUBLE_EQ(c.options.frame_time_s, 1.0 / 120);
   for (double bad : {0.5, 5000.0, -30.0, std::nan("")}) {
     s.set_frame_rate_hz(bad);
     Expect(s, absl::StatusCode::kInvalidArgument, "session.frame_rate_hz: ");
@@ -138,13 +149,13 @@ TEST(SessionValidation, PenetrationGuardAndFalloff) {
   v1::SessionOpen s = SessionRequest().session();
   SessionConfig c;
   ASSERT_TRUE(Decode(s, &c).ok());
-  EXPECT_EQ(c.guard_rounds, 0);
-  EXPECT_FALSE(c.paper_falloff);
+  EXPECT_EQ(c.options.guard_rounds, 0);
+  EXPECT_EQ(c.options.interaction_falloff, InteractionFalloff::kContact);
   s.set_penetration_guard_rounds(2);
   s.set_interaction_falloff(v1::PAPER_FALLOFF);
   ASSERT_TRUE(Decode(s, &c).ok());
-  EXPECT_EQ(c.guard_rounds, 2);
-  EXPECT_TRUE(c.paper_falloff);
+  EXPECT_EQ(c.options.guard_rounds, 2);
+  EXPECT_EQ(c.options.interaction_falloff, InteractionFalloff::kPaper);
   s.set_penetration_guard_rounds(5);
   Expect(s, absl::StatusCode::kInvalidArgument, "session.penetration_guard_rounds: 5 is outside");
   s.set_penetration_guard_rounds(1);

@@ -9,7 +9,7 @@
 #include <grpcpp/grpcpp.h>
 
 #include "aura/v1/retarget_service.grpc.pb.h"
-#include "server/aura_server.h"
+#include "server/server_lifecycle.h"
 #include "tests/server/echo_engine_for_tests.h"
 
 namespace aura::server::testing {

@@ -1,6 +1,7 @@
-// The production retargeting engine behind the Retarget stream: one RetargetSession per
-// stream (core/retarget), with source actors that are registered characters or bodies fitted
-// to a described skeleton, and capture-rig joint positions fitted to poses per frame.
+// The production RetargetSessionEngine (the interface: retarget_engine.h) behind the Retarget
+// stream: one RetargetSession per stream (core/retarget), with source actors that are
+// registered characters or bodies fitted to a described skeleton, and capture-rig joint
+// positions fitted to poses per frame.
 #pragma once
 
 #include <memory>

@@ -1,4 +1,4 @@
-#include "server/service.h"
+#include "server/retargeter_service.h"
 
 #include "absl/strings/str_cat.h"
 #include "server/proto_convert.h"

@@ -1,4 +1,4 @@
-#include "server/aura_engine.h"
+#include "server/aura_retarget_engine.h"
 
 #include <chrono>
 #include <mutex>
@@ -112,16 +112,8 @@ class AuraEngine : public RetargetSessionEngine {
       }
       sources[i] = MakeRuntimeCharacter(source);
     }
-    SessionOptions options;
-    options.weights = ik::EnergyWeights{config.weights.interaction, config.weights.direction,
-                                        config.weights.root,        config.weights.contact,
-                                        config.weights.joint_angle, config.weights.smoothing};
-    options.frame_time_s = config.frame_time_s;
-    options.guard_rounds = config.guard_rounds;
-    options.interaction_falloff =
-        config.paper_falloff ? InteractionFalloff::kPaper : InteractionFalloff::kContact;
     absl::StatusOr<std::unique_ptr<RetargetSession>> session =
-        RetargetSession::Create(sources, targets, options);
+        RetargetSession::Create(sources, targets, config.options);
     if (!session.ok()) return session.status();
     session_ = *std::move(session);
     return absl::OkStatus();

@@ -1,5 +1,6 @@
 // The aura.v1.Retargeter service on gRPC's callback API. Unary calls answer inline (they
-// only copy immutable data); Retarget makes one RetargetReactor per stream.
+// only copy immutable data); Retarget makes one RetargetReactor per stream. The server that
+// hosts it is server_lifecycle.h.
 #pragma once
 
 #include <grpcpp/grpcpp.h>

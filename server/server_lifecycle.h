@@ -1,7 +1,8 @@
-// An Aura server: the Retargeter service plus the standard health and reflection services,
-// listening on one address, with its worker pool and housekeeping (idle timeouts, the
-// periodic stats log line). main.cc wraps it in flags and signals; tests run it in-process
-// on 127.0.0.1:0.
+// The server's lifecycle: an AuraServer hosts the Retargeter service (retargeter_service.h)
+// plus the standard health and reflection services, listening on one address, with its
+// worker pool and housekeeping (idle timeouts, the periodic stats log line), from Start to a
+// graceful Shutdown. main.cc wraps it in flags and signals; tests run it in-process on
+// 127.0.0.1:0.
 #pragma once
 
 #include <condition_variable>
@@ -12,12 +13,13 @@
 
 #include <grpcpp/grpcpp.h>
 
+#include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "server/auth.h"
 #include "server/character_registry.h"
 #include "server/retarget_engine.h"
 #include "server/server_stats.h"
-#include "server/service.h"
+#include "server/retargeter_service.h"
 #include "server/stream_registry.h"
 #include "server/worker_pool.h"
 
@@ -35,8 +37,8 @@ struct ServerOptions {
   std::string tls_key_file;
   std::string auth_token_file;             // enables bearer-token auth (auth.h)
 
-  // "" if usable, else what to fix.
-  std::string IsValid() const;
+  // OK if usable, else INVALID_ARGUMENT naming the field (and its flag) to fix.
+  absl::Status Validate() const;
 };
 
 class AuraServer {

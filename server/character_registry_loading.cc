@@ -1,6 +1,5 @@
-// CharacterRegistry::LoadDirectory: filling the registry from an asset directory (kept apart
-// from the registry itself so that code needing only lookups, like the fuzzer, does not link
-// the asset codec and the cast builder).
+// CharacterRegistry::LoadDirectory (character_registry.h): filling the registry from an asset
+// directory.
 #include <chrono>
 
 #include <spdlog/spdlog.h>

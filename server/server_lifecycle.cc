@@ -1,4 +1,4 @@
-#include "server/aura_server.h"
+#include "server/server_lifecycle.h"
 
 #include <fstream>
 #include <sstream>
@@ -36,22 +36,35 @@ absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> MakeCredentials(
 
 }  // namespace
 
-std::string ServerOptions::IsValid() const {
+absl::Status ServerOptions::Validate() const {
+  // Messages name the field and its aura-server flag.
+  const auto invalid = [](auto&&... parts) {
+    return absl::InvalidArgumentError(absl::StrCat(parts...));
+  };
   if (listen.empty() || listen.find(':') == std::string::npos) {
-    return absl::StrCat("--listen \"", listen, "\" is not HOST:PORT");
+    return invalid("listen (--listen): \"", listen, "\" is not HOST:PORT");
   }
-  if (threads < 0 || threads > 256) return absl::StrCat("--threads ", threads, " not in [0, 256]");
-  if (max_streams < 1) return absl::StrCat("--max-streams ", max_streams, " must be >= 1");
+  if (threads < 0 || threads > 256) {
+    return invalid("threads (--threads): ", threads, " is not in [0, 256]");
+  }
+  if (max_streams < 1) return invalid("max_streams (--max-streams): ", max_streams, " is not >= 1");
   if (max_message_bytes < 4096) {
-    return absl::StrCat("--max-message-bytes ", max_message_bytes, " must be >= 4096");
+    return invalid("max_message_bytes (--max-message-bytes): ", max_message_bytes,
+                   " is not >= 4096");
   }
-  if (!(idle_timeout_s >= 0)) return "--idle-timeout-s must be >= 0";
-  if (!(shutdown_grace_s >= 0)) return "shutdown grace must be >= 0";
-  if (!(stats_interval_s >= 0)) return "--stats-interval-s must be >= 0";
+  if (!(idle_timeout_s >= 0)) {
+    return invalid("idle_timeout_s (--idle-timeout-s): ", idle_timeout_s, " is not >= 0");
+  }
+  if (!(shutdown_grace_s >= 0)) {
+    return invalid("shutdown_grace_s: ", shutdown_grace_s, " is not >= 0");
+  }
+  if (!(stats_interval_s >= 0)) {
+    return invalid("stats_interval_s (--stats-interval-s): ", stats_interval_s, " is not >= 0");
+  }
   if (tls_cert_file.empty() != tls_key_file.empty()) {
-    return "--tls-cert and --tls-key go together";
+    return invalid("tls_cert_file and tls_key_file (--tls-cert, --tls-key) go together");
   }
-  return "";
+  return absl::OkStatus();
 }
 
 AuraServer::AuraServer(const ServerOptions& options,
@@ -67,9 +80,7 @@ AuraServer::AuraServer(const ServerOptions& options,
 absl::StatusOr<std::unique_ptr<AuraServer>> AuraServer::Start(
     const ServerOptions& options, std::shared_ptr<const CharacterRegistry> registry,
     EngineFactory engine_factory) {
-  if (std::string why = options.IsValid(); !why.empty()) {
-    return absl::InvalidArgumentError(why);
-  }
+  if (absl::Status s = options.Validate(); !s.ok()) return s;
   absl::StatusOr<BearerAuth> auth = BearerAuth::FromTokenFile(options.auth_token_file);
   if (!auth.ok()) return auth.status();
   absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> creds =
