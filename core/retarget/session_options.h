@@ -26,8 +26,8 @@ bool ParseRetargetMethod(const std::string& name, RetargetMethod* method);
 
 struct SessionOptions {
   RetargetMethod method = RetargetMethod::kAura;
-  // lambda of paper eq. (8), defaults (3.0, 1.0, 0.3, 0.5, 0.1); `smoothness` is the optional
-  // temporal term (|q - q_prev|^2), off by default.
+  // lambda of paper eq. (8), defaults (3.0, 1.0, 0.3, 0.5, 0.1), each in [0, 1e6];
+  // `smoothness` is the optional temporal term (|q - q_prev|^2), off by default.
   ik::EnergyWeights weights;
   // Paper section 6's temporal interpolation: the applied pose is slerp(q(t-1), q*(t), blend).
   // 1 applies the solve as is.

@@ -97,14 +97,33 @@ void Repulsion(const ContactChecker& checker, const ScenePlan& plan, const Autho
 
 }  // namespace
 
+absl::Status AuthorOptions::Validate() const {
+  const auto invalid = [](const char* field, double value, const char* range) {
+    return absl::InvalidArgumentError(absl::StrCat(field, " ", value, " not in ", range));
+  };
+  if (!(fps > 0 && fps <= 240)) return invalid("fps", fps, "(0, 240]");
+  if (!(seconds >= 1 && seconds <= 60)) return invalid("seconds", seconds, "[1, 60]");
+  if (max_iterations < 1 || max_iterations > 200) {
+    return invalid("max_iterations", max_iterations, "[1, 200]");
+  }
+  if (!(contact_weight >= 0 && contact_weight <= 1e6)) {
+    return invalid("contact_weight", contact_weight, "[0, 1e6]");
+  }
+  if (!(repulsion_weight >= 0 && repulsion_weight <= 1e6)) {
+    return invalid("repulsion_weight", repulsion_weight, "[0, 1e6]");
+  }
+  if (max_repulsion < 0) return invalid("max_repulsion", max_repulsion, "[0, inf)");
+  if (repulsion_rounds < 0 || repulsion_rounds > 10) {
+    return invalid("repulsion_rounds", repulsion_rounds, "[0, 10]");
+  }
+  if (!(lift_m >= 0 && lift_m <= 0.1)) return invalid("lift_m", lift_m, "[0, 0.1] m");
+  return absl::OkStatus();
+}
+
 absl::StatusOr<AuthoredScene> AuthorScene(SceneKind kind,
                                           const std::array<RuntimeCharacter, 2>& actors,
                                           const AuthorOptions& o) {
-  if (!(o.fps > 0 && o.fps <= 240))
-    return absl::InvalidArgumentError(absl::StrCat("fps ", o.fps, " not in (0, 240]"));
-  if (!(o.seconds >= 1 && o.seconds <= 60)) {
-    return absl::InvalidArgumentError(absl::StrCat("seconds ", o.seconds, " not in [1, 60]"));
-  }
+  if (absl::Status s = o.Validate(); !s.ok()) return s;
   for (int i = 0; i < 2; ++i) {
     if (!actors[i].model || !actors[i].collision)
       return absl::InvalidArgumentError("actor without model");

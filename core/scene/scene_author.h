@@ -18,6 +18,7 @@
 #include <array>
 #include <vector>
 
+#include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "core/retarget/runtime_character.h"
 #include "core/scene/contact_check.h"
@@ -34,6 +35,9 @@ struct AuthorOptions {
   int max_repulsion = 160;       // anti-penetration constraints per actor and round
   int repulsion_rounds = 3;      // extra solves per frame when something penetrates
   double lift_m = 0.0015;        // hand patches rest this far outside the partner's skin
+
+  // OK if usable, else INVALID_ARGUMENT naming the field.
+  absl::Status Validate() const;
 };
 
 struct AuthoredScene {

@@ -1,5 +1,7 @@
 #include "core/retarget/retarget_session.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "tests/retarget/cast_fixture.h"
@@ -73,6 +75,30 @@ TEST(RetargetSession, SameCharactersAsSourceAndTargetReproduceTheSource) {
       EXPECT_LT((r.target[i].root_position - source[i].root_position).norm(), 0.01);
     }
     for (double e : (*session)->point_errors_m()) EXPECT_LT(e, 0.01);
+  }
+}
+
+// The query spacing is the session's (collision_model.h): on the same characters, a session at
+// the default spacing locates only the collision models' precomputed subset, and one that
+// locates every skin vertex finds more points.
+TEST(RetargetSession, QuerySpacingIsChosenPerSession) {
+  const RuntimeCharacter a = Character("average_man"), b = Character("average_woman");
+  SessionOptions every_vertex;
+  every_vertex.query_spacing = {0, 0};
+  auto subset = RetargetSession::Create({a, b}, {a, b}, SessionOptions{});
+  auto all = RetargetSession::Create({a, b}, {a, b}, every_vertex);
+  ASSERT_TRUE(subset.ok() && all.ok());
+  const auto source = FacingPair(a.model->body.skeleton, b.model->body.skeleton, 0.45, 0);
+  const int n_subset = (*subset)->Process(source).interaction_points;
+  const int n_all = (*all)->Process(source).interaction_points;
+  EXPECT_GT(n_subset, 0);
+  EXPECT_GT(n_all, n_subset);
+  const std::array<const RuntimeCharacter*, 2> owner = {&a, &b};
+  for (const InteractionPoint& p : (*subset)->points()) {
+    const RuntimeCharacter& c = *owner[p.skin_character];
+    const std::vector<int>& kept =
+        c.collision->query_vertices->parts[c.model->aura.vertex_part[p.skin_vertex]];
+    EXPECT_TRUE(std::binary_search(kept.begin(), kept.end(), p.skin_vertex)) << p.skin_vertex;
   }
 }
 
