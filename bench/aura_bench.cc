@@ -202,8 +202,7 @@ nlohmann::json Percentiles(const metrics::PercentileAccumulator& a) {
 nlohmann::json TimeSession(const std::array<RuntimeCharacter, 2>& sources,
                            const std::array<RuntimeCharacter, 2>& targets,
                            const scene::AuthoredScene& clip, int threads,
-                           bool temporal_coherence = true,
-                           const QuerySpacing& query_spacing = {}) {
+                           bool temporal_coherence = true, const QuerySpacing& query_spacing = {}) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   SessionOptions options;
   options.frame_time_s = clip.frame_time_s;
@@ -290,21 +289,21 @@ int RunFrameBench(const std::string& scene_name, int threads, const std::string&
     query_vertices.push_back(
         {{"query", n}, {"of_which_hands", hands}, {"skin", c.collision->num_skin_vertices}});
   }
-  nlohmann::json result = {{"benchmark", "frame"},
-                           {"source_query_vertices", query_vertices},
-                           {"scene", scene_name},
-                           {"sources", {"average_man", "average_woman"}},
-                           {"targets", {"tall", "heavy"}},
-                           {"one_thread", TimeSession(sources, targets, *clip, 1)},
-                           // Baselines of the same run: every frame located from scratch, and
-                           // that for every skin vertex (no query subset).
-                           {"one_thread_without_coherence",
-                            TimeSession(sources, targets, *clip, 1, /*temporal_coherence=*/false)},
-                           {"one_thread_every_vertex_without_coherence",
-                            TimeSession(sources, targets, *clip, 1,
-                                        /*temporal_coherence=*/false, every_vertex)},
-                           {"all_threads", TimeSession(sources, targets, *clip,
-                                                       threads > 0 ? threads : cores)}};
+  nlohmann::json result = {
+      {"benchmark", "frame"},
+      {"source_query_vertices", query_vertices},
+      {"scene", scene_name},
+      {"sources", {"average_man", "average_woman"}},
+      {"targets", {"tall", "heavy"}},
+      {"one_thread", TimeSession(sources, targets, *clip, 1)},
+      // Baselines of the same run: every frame located from scratch, and
+      // that for every skin vertex (no query subset).
+      {"one_thread_without_coherence",
+       TimeSession(sources, targets, *clip, 1, /*temporal_coherence=*/false)},
+      {"one_thread_every_vertex_without_coherence",
+       TimeSession(sources, targets, *clip, 1,
+                   /*temporal_coherence=*/false, every_vertex)},
+      {"all_threads", TimeSession(sources, targets, *clip, threads > 0 ? threads : cores)}};
   if (json) {
     std::cout << result.dump(2) << std::endl;
     return 0;

@@ -11,9 +11,9 @@
 #include <spdlog/spdlog.h>
 
 #include "server/aura_retarget_engine.h"
-#include "server/server_lifecycle.h"
 #include "server/character_registry.h"
 #include "server/retarget_engine.h"
+#include "server/server_lifecycle.h"
 
 int main(int argc, char** argv) {
   aura::server::ServerOptions options;

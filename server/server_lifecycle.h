@@ -18,8 +18,8 @@
 #include "server/auth.h"
 #include "server/character_registry.h"
 #include "server/retarget_engine.h"
-#include "server/server_stats.h"
 #include "server/retargeter_service.h"
+#include "server/server_stats.h"
 #include "server/stream_registry.h"
 #include "server/worker_pool.h"
 

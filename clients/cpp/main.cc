@@ -154,7 +154,8 @@ absl::StatusOr<std::array<FetchedCharacter, 2>> FetchTargets(
     aura::v1::Retargeter::Stub& stub) {
   std::array<FetchedCharacter, 2> targets;
   for (int i = 0; i < 2; ++i) {
-    absl::StatusOr<FetchedCharacter> t = aura::client::FetchCharacter(connection, stub, flags.targets[i]);
+    absl::StatusOr<FetchedCharacter> t =
+        aura::client::FetchCharacter(connection, stub, flags.targets[i]);
     if (!t.ok()) return t.status();
     targets[i] = *std::move(t);
   }
@@ -219,7 +220,8 @@ int main(int argc, char** argv) {
   AddFlags(app, flags);
   CLI11_PARSE(app, argc, argv);
 
-  absl::StatusOr<aura::client::Connection> connection = aura::client::Connection::Open(flags.channel);
+  absl::StatusOr<aura::client::Connection> connection =
+      aura::client::Connection::Open(flags.channel);
   if (!connection.ok()) return Fail(connection.status());
   auto stub = aura::v1::Retargeter::NewStub(connection->channel());
 

@@ -62,8 +62,8 @@ QueryVerticesPtr ChooseQueryVertices(const AuraMesh& aura,
   out->spacing = spacing;
   for (int p = 0; p < kNumBodyParts; ++p) {
     const bool hand = p == kPartLeftHand || p == kPartRightHand;
-    out->parts[p] = PoissonDiskSubset(aura.V, parts[p].skin_vertices,
-                                      hand ? spacing.hand_m : spacing.body_m);
+    out->parts[p] =
+        PoissonDiskSubset(aura.V, parts[p].skin_vertices, hand ? spacing.hand_m : spacing.body_m);
   }
   return out;
 }
@@ -78,8 +78,7 @@ QueryVerticesPtr QueryVerticesFor(const CharacterModel& model, const CollisionMo
   return ChooseQueryVertices(model.aura, collision.parts, spacing);
 }
 
-CollisionModelPtr BuildCollisionModel(const CharacterModel& model,
-                                      const QuerySpacing& spacing) {
+CollisionModelPtr BuildCollisionModel(const CharacterModel& model, const QuerySpacing& spacing) {
   const AuraMesh& aura = model.aura;
   assert(aura.num_skin_vertices > 0 && aura.num_skin_vertices <= aura.NumVertices());
   assert(static_cast<int>(aura.vertex_part.size()) == aura.NumVertices() &&

@@ -68,8 +68,7 @@ int WalkFromPreviousTets(const CharacterModel& skin_model, const PosedCharacter&
 
 // The query vertices whose part has any aura part to meet, by part then vertex (allocates
 // nothing once `out` has reached the skin's size).
-void CollectCandidates(const QueryVertices& query, const PartPairs& pairs,
-                       std::vector<int>* out) {
+void CollectCandidates(const QueryVertices& query, const PartPairs& pairs, std::vector<int>* out) {
   out->clear();
   for (int i = 0; i < kNumBodyParts; ++i) {
     if (pairs.aura_parts_of[i] == 0) continue;
@@ -132,8 +131,8 @@ void FindInteractionPoints(const CharacterModel& a, PosedCharacter* pa, const Ch
       ws->candidates[d].reserve(num_skin);
       ws->unplaced[d].reserve(num_skin);
     }
-    const QueryVertices& query = ws->query_vertices[d] ? *ws->query_vertices[d]
-                                                       : *posed[d]->collision().query_vertices;
+    const QueryVertices& query =
+        ws->query_vertices[d] ? *ws->query_vertices[d] : *posed[d]->collision().query_vertices;
     CollectCandidates(query, ws->pairs[d], &ws->candidates[d]);
     stats.candidate_vertices[d] = static_cast<int>(ws->candidates[d].size());
   }

@@ -253,19 +253,21 @@ absl::StatusOr<SourceCharacters> ChooseSourceCharacters(const BatchRequest& requ
       continue;
     }
     if (!family) {
-      Say(progress, "fitting source bodies to the actors' skeletons (family " +
-                        family_template.family + ")");
+      Say(progress,
+          "fitting source bodies to the actors' skeletons (family " + family_template.family + ")");
       body_model.emplace(BodyModel::Build());
       family = FamilyTemplateFromModel(family_template);
     }
-    absl::StatusOr<Skeleton> actor = ActorSkeleton(sources[i], scale, family_template.body.skeleton);
+    absl::StatusOr<Skeleton> actor =
+        ActorSkeleton(sources[i], scale, family_template.body.skeleton);
     if (!actor.ok()) return actor.status();
     absl::StatusOr<CharacterModelPtr> s =
         FitSourceCharacter(*actor, *body_model, *family, i == 0 ? "source_a" : "source_b");
     if (!s.ok()) {
       // Some captures have proportions no body of the family can take on (the aura fit would
       // invert tets): use the family member closest in stature instead, and say so.
-      const CharacterModelPtr best = ClosestMember(assets, family->family, actor->HeadJointHeight());
+      const CharacterModelPtr best =
+          ClosestMember(assets, family->family, actor->HeadJointHeight());
       if (!best) return s.status();
       Say(progress, absl::StrCat("actor ", i == 0 ? "A" : "B", ": no body fits its skeleton (",
                                  s.status().message(), "); using ", best->body.name, " instead"));
@@ -338,8 +340,9 @@ metrics::FrameFigures MeasureFrame(const RetargetSession& session, const FrameRe
 
 // Runs every frame_step-th of the first `frames` frames (at most max_frames) through the
 // session; returns the quality report and appends the target poses to *out_poses.
-nlohmann::json RetargetFrames(RetargetSession& session, const std::array<RetargetedMotion, 2>& motion,
-                              int frames, const BatchRequest& request,
+nlohmann::json RetargetFrames(RetargetSession& session,
+                              const std::array<RetargetedMotion, 2>& motion, int frames,
+                              const BatchRequest& request,
                               std::array<std::vector<Pose>, 2>* out_poses,
                               const BatchProgressFn& progress) {
   metrics::ReportOptions report_options;
@@ -439,8 +442,8 @@ absl::StatusOr<BatchResult> RunBatchRetarget(const BatchRequest& request,
   absl::StatusOr<ScaleChoice> scale =
       ChooseScale(*sources, request, (*family_template)->body.skeleton);
   if (!scale.ok()) return scale.status();
-  Say(progress, absl::StrFormat("source scale %.5f m per file unit, %s", scale->m_per_unit,
-                                scale->rule));
+  Say(progress,
+      absl::StrFormat("source scale %.5f m per file unit, %s", scale->m_per_unit, scale->rule));
   absl::StatusOr<SourceCharacters> source_characters = ChooseSourceCharacters(
       request, *assets, **family_template, *sources, scale->m_per_unit, progress);
   if (!source_characters.ok()) return source_characters.status();
@@ -454,7 +457,8 @@ absl::StatusOr<BatchResult> RunBatchRetarget(const BatchRequest& request,
   const int frames = static_cast<int>(std::min(lengths[0], lengths[1]));
   if (lengths[0] != lengths[1]) {
     Say(progress, absl::StrFormat("the clips differ in length (%d and %d frames); using the "
-                                  "first %d", lengths[0], lengths[1], frames));
+                                  "first %d",
+                                  lengths[0], lengths[1], frames));
   }
 
   SessionOptions options = request.session;

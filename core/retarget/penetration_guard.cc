@@ -128,8 +128,8 @@ int PenetrationGuard::Find(const std::array<SkinningTransforms, 2>& world_from_r
       max_depth_m_ = std::max(max_depth_m_, depth[v]);
       const int face = closest[v].face;
       if (face_tets[face].tet < 0) continue;  // a pruned gap: no aura point to name
-      const AuraPoint p = AuraPointOnSkinFace(partner_aura, face_tets[face], closest[v].barycentric,
-                                              lift_m_);
+      const AuraPoint p =
+          AuraPointOnSkinFace(partner_aura, face_tets[face], closest[v].barycentric, lift_m_);
       // Zero for a collapsed face: that constraint is the two-sided one.
       out->push_back(
           ik::InteractionConstraint{i, v, p.tet, p.barycentric, weight, partner.FaceNormal(face)});

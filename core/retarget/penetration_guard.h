@@ -43,8 +43,8 @@ class PenetrationGuard {
 
   // world_from_rest: both targets' skinning transforms at the solved poses. Poses both skins,
   // refits their trees and appends to *out one constraint (weight `weight`) per penetrating
-  // skin vertex (the deepest guard_max_per_target of each target); returns how many. Allocation-free once
-  // *out has the capacity of 2 * guard_max_per_target more.
+  // skin vertex (the deepest guard_max_per_target of each target); returns how many.
+  // Allocation-free once *out has the capacity of 2 * guard_max_per_target more.
   int Find(const std::array<SkinningTransforms, 2>& world_from_rest, double weight,
            std::vector<ik::InteractionConstraint>* out);
 

@@ -23,8 +23,7 @@ TEST(Percentile, InterpolatesBetweenTheClosestRanks) {
 TEST(Percentile, UnsortedSamplesGiveTheSortedAnswer) {
   for (double q : {0.0, 0.25, 0.5, 0.95, 0.99, 1.0}) {
     std::vector<double> x = {4, 1, 3, 2};
-    EXPECT_DOUBLE_EQ(Percentile(x, q), PercentileOfSorted(std::vector<double>{1, 2, 3, 4}, q))
-        << q;
+    EXPECT_DOUBLE_EQ(Percentile(x, q), PercentileOfSorted(std::vector<double>{1, 2, 3, 4}, q)) << q;
   }
   std::vector<double> ties = {5, 5, 1, 5};
   EXPECT_DOUBLE_EQ(Percentile(ties, 0.5), 5.0);

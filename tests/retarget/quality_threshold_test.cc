@@ -62,8 +62,7 @@ constexpr int kGuardRounds = 2;
 nlohmann::json Retarget(scene::SceneKind kind, const std::array<std::string, 2>& targets,
                         RetargetMethod method,
                         double penetration_reweight = SessionOptions{}.penetration_reweight,
-                        const std::string& extension = ".bvh",
-                        int guard_rounds = kGuardRounds) {
+                        const std::string& extension = ".bvh", int guard_rounds = kGuardRounds) {
   const std::string dir = SceneDir(kind);
   BatchRequest request;
   request.sources = {dir + "/a" + extension, dir + "/b" + extension};
@@ -139,9 +138,8 @@ TEST(PenetrationReweightTest, HoldsTheHandOutOfThePartnersShoulder) {
 TEST(PenetrationGuardTest, PushesTheHandOutOfThePartnersShoulder) {
   const std::array<std::string, 2> targets = {"tall", "heavy"};
   const double reweight_off = SessionOptions{}.penetration_reweight;
-  const nlohmann::json on =
-      Retarget(scene::SceneKind::kShoulderRub, targets, RetargetMethod::kAura, reweight_off, ".bvh",
-               kGuardRounds);
+  const nlohmann::json on = Retarget(scene::SceneKind::kShoulderRub, targets, RetargetMethod::kAura,
+                                     reweight_off, ".bvh", kGuardRounds);
   const nlohmann::json off =
       Retarget(scene::SceneKind::kShoulderRub, targets, RetargetMethod::kAura, reweight_off, ".bvh", 0);
   ExpectShallowerWithContactKept(on, off, "the guard");

@@ -176,7 +176,8 @@ int main(int argc, char** argv) {
   };
   absl::StatusOr<aura::BatchResult> result = aura::RunBatchRetarget(request, progress);
   if (!result.ok()) {
-    std::fprintf(stderr, "aura-retarget: error: %s\n", std::string(result.status().message()).c_str());
+    std::fprintf(stderr, "aura-retarget: error: %s\n",
+                 std::string(result.status().message()).c_str());
     return 1;
   }
   if (!flags.report_path.empty() && !WriteReport(flags.report_path, result->report)) return 1;
