@@ -22,6 +22,10 @@ if(AURA_SANITIZE)
   set(AURA_TEST_TIMEOUT_SCALE 6)
 endif()
 
+# Eigen is configured alike in every target: a definition that changes Eigen's inline code
+# (EIGEN_RUNTIME_NO_MALLOC, EIGEN_* in general) on one target but not another would compile
+# one function two ways. The allocation-free tests count heap allocations instead
+# (tests/common/heap_counter.h), which works in Release too.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Protobuf REQUIRED)
 find_package(TBB REQUIRED)
@@ -49,6 +53,7 @@ endif()
 if(AURA_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
+  include(GoogleTest)
 
   add_subdirectory(tests)
 endif()

@@ -40,11 +40,18 @@ function(aura_executable name)
   aura_warnings(${name})
 endfunction()
 
-# aura_test(NAME SOURCES ... DEPS ... [NEEDS_CAST]): a GoogleTest binary registered with ctest.
+# aura_test(NAME SOURCES ... DEPS ... [NEEDS_CAST]): a GoogleTest binary whose cases ctest
+# registers one by one, as NAME.Suite.Case (gtest_discover_tests lists them after the build),
+# so a case that calls GTEST_SKIP shows as skipped and a failing case is named. Each case runs
+# in its own process: a per-process fixture that costs seconds belongs in the build tree (a
+# ctest fixture that builds it once, as build_test_cast does for the cast).
 # NEEDS_CAST: its tests read the built-in cast that the
 # `build_test_cast` fixture builds once per suite run into AURA_TEST_CAST_DIR.
+# NEEDS_SCENES: its tests read the authored test scenes (tests/scene/test_scenes.h) that the
+# `author_test_scene_*` fixtures write once per suite run into AURA_TEST_SCENE_DIR (implies
+# the cast, which they are authored on).
 function(aura_test name)
-  cmake_parse_arguments(ARG "NEEDS_CAST" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "NEEDS_CAST;NEEDS_SCENES" "" "SOURCES;DEPS" ${ARGN})
   aura_existing_sources(ARG_SOURCES ${ARG_SOURCES})
   if(NOT ARG_SOURCES)
     return()
@@ -55,13 +62,16 @@ function(aura_test name)
   target_compile_definitions(${name} PRIVATE AURA_SHARED_DIR="${AURA_SOURCE_ROOT}/../shared"
                                                AURA_TEST_CAST_DIR="${AURA_TEST_CAST_DIR}")
   aura_warnings(${name})
-  # One ctest entry per binary, not per test case: several binaries share an expensive
-  # per-process fixture (the body model, a template aura), which must be built once, not once
-  # per case.
-  add_test(NAME ${name} COMMAND ${name} --gtest_color=no)
   math(EXPR timeout "900 * ${AURA_TEST_TIMEOUT_SCALE}")
-  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout})
-  if(ARG_NEEDS_CAST)
-    set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED test_cast)
+  set(properties TIMEOUT ${timeout})
+  if(ARG_NEEDS_SCENES)
+    list(APPEND properties FIXTURES_REQUIRED test_scenes ENVIRONMENT
+         AURA_TEST_SCENE_DIR=${AURA_TEST_SCENE_DIR})
+  elseif(ARG_NEEDS_CAST)
+    list(APPEND properties FIXTURES_REQUIRED test_cast)
   endif()
+  # CMake's discovery marks a case skipped when its output has gtest's "[  SKIPPED ]" line.
+  math(EXPR discovery_timeout "30 * ${AURA_TEST_TIMEOUT_SCALE}")
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." EXTRA_ARGS --gtest_color=no
+                       DISCOVERY_TIMEOUT ${discovery_timeout} PROPERTIES ${properties})
 endfunction()

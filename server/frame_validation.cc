@@ -29,13 +29,16 @@ absl::Status FrameError(uint64_t frame, int person, absl::string_view field,
       absl::StrCat("frame ", frame, ": ", PersonField(person), ".", field, ": ", what));
 }
 
+// `index` >= 0: the field is element `index` of a repeated field (its name formatted only on
+// the error path, so a valid frame allocates nothing).
 absl::Status DecodeVec3(const v1::Vec3& in, uint64_t frame, int person, absl::string_view field,
-                        Eigen::Vector3d* out) {
+                        Eigen::Vector3d* out, int index = -1) {
   const double xyz[3] = {in.x(), in.y(), in.z()};
   static constexpr const char* kAxis[3] = {"x", "y", "z"};
   for (int k = 0; k < 3; ++k) {
     if (std::string why = CheckCoordinate(xyz[k]); !why.empty()) {
-      return FrameError(frame, person, absl::StrCat(field, ".", kAxis[k]), why);
+      const std::string element = index < 0 ? "" : absl::StrCat("[", index, "]");
+      return FrameError(frame, person, absl::StrCat(field, element, ".", kAxis[k]), why);
     }
   }
   *out = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
@@ -98,9 +101,8 @@ absl::Status DecodePositions(const SourcePose& in, uint64_t frame, int person,
     }
   }
   for (int i = 0; i < expected; ++i) {
-    if (absl::Status s = DecodeVec3(in.joint_positions(i), frame, person,
-                                    absl::StrCat("joint_positions[", i, "]"),
-                                    &out->positions[i]);
+    if (absl::Status s = DecodeVec3(in.joint_positions(i), frame, person, "joint_positions",
+                                    &out->positions[i], i);
         !s.ok()) {
       return s;
     }

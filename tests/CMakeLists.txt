@@ -5,6 +5,8 @@ add_test(NAME build_test_cast
          COMMAND aura-build cast --out ${AURA_TEST_CAST_DIR} --summary ${AURA_TEST_CAST_DIR}/summary.json)
 math(EXPR cast_timeout "900 * ${AURA_TEST_TIMEOUT_SCALE}")
 set_tests_properties(build_test_cast PROPERTIES FIXTURES_SETUP test_cast TIMEOUT ${cast_timeout})
+# The authored test scenes, likewise (tests/scene/test_scenes.h; the fixtures are there).
+set(AURA_TEST_SCENE_DIR ${CMAKE_BINARY_DIR}/test-scenes)
 
 add_subdirectory(skeleton)
 add_subdirectory(skinning)

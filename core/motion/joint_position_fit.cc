@@ -194,7 +194,8 @@ PositionFitReport JointPositionFitter::Fit(const JointPositionFrame& x, Pose* po
     g_.noalias() = J_.transpose() * r_;
     H_.diagonal() += lambda * (H_.diagonal().array() + 1e-9).matrix();
     ldlt_.compute(H_);
-    delta_ = -ldlt_.solve(g_);
+    delta_ = ldlt_.solve(g_);  // into the buffer: -solve() would evaluate into a temporary
+    delta_ = -delta_;
     trial_ = pose_;
     ApplyStep(delta_);
     double new_cost = Residuals(x, true);

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 
 #include "core/body/proportions.h"
 #include "core/geometry/mesh_topology.h"
@@ -75,15 +74,6 @@ TEST(BodyModel, CastHasTemplateTopologyAndRequestedHeightAndMass) {
     std::printf("%-14s height %.4f m  mass %.2f kg  volume %.5f m^3  self-intersections %zu\n",
                 b.name.c_str(), b.height_m, b.mass_kg, EnclosedVolume(b.skin), pairs.size());
   }
-}
-
-// Printed, not asserted (aura-bench build times the body; target 0.5 s on one free core).
-TEST(BodyModel, MakeBodyTime) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const Body b = SharedModel().MakeBody(BuiltInCast()[2]);
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("MakeBody(%s): %.3f s\n", b.name.c_str(), secs);
-  EXPECT_GT(b.skin.V.rows(), 0);
 }
 
 TEST(BodyModel, BodyForSkeletonHasExactlyTheTargetJoints) {

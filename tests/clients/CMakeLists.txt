@@ -18,7 +18,19 @@ if(TARGET aura_clients_e2e_test)
   add_dependencies(aura_clients_e2e_test aura-server aura-client aura-load aura-retarget aura-scene)
 endif()
 
-if(TARGET aura_python_stubs)
+# The Python client needs the generated stubs and Debian's grpc for /usr/bin/python3; without
+# either the test is still registered, and reports itself skipped saying what is missing.
+set(python_client_missing "")
+if(NOT TARGET aura_python_stubs)
+  set(python_client_missing "the Python stubs (grpc_python_plugin, Debian's protobuf-compiler-grpc)")
+else()
+  execute_process(COMMAND /usr/bin/python3 -c "import grpc" RESULT_VARIABLE python_grpc_rc
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(NOT python_grpc_rc EQUAL 0)
+    set(python_client_missing "grpc for /usr/bin/python3 (Debian's python3-grpcio)")
+  endif()
+endif()
+if(python_client_missing STREQUAL "")
   add_test(NAME python_client_matches_cpp_client
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python_client_test.py
                    --server $<TARGET_FILE:aura-server> --client $<TARGET_FILE:aura-client>
@@ -28,4 +40,11 @@ if(TARGET aura_python_stubs)
   set_tests_properties(python_client_matches_cpp_client PROPERTIES
     ENVIRONMENT "PYTHONPATH=${AURA_SOURCE_ROOT}/clients/python;AURA_PY_STUBS=${AURA_PY_STUBS_DIR};AURA_TEST_TIMEOUT_SCALE=${AURA_TEST_TIMEOUT_SCALE}"
     FIXTURES_REQUIRED test_cast TIMEOUT ${python_timeout})
+else()
+  message(STATUS "python_client_matches_cpp_client will be skipped: no ${python_client_missing}")
+  add_test(NAME python_client_matches_cpp_client
+           COMMAND ${CMAKE_COMMAND} -E echo
+                   "SKIPPED: python_client_matches_cpp_client needs ${python_client_missing}")
+  set_tests_properties(python_client_matches_cpp_client PROPERTIES
+    SKIP_REGULAR_EXPRESSION "SKIPPED: python_client_matches_cpp_client")
 endif()

@@ -4,5 +4,3 @@ file(GLOB AURA_COLLISION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_t
 aura_test(collision_test SOURCES ${AURA_COLLISION_TESTS} test_characters.cc
           ${AURA_SOURCE_ROOT}/tests/common/heap_counter.cc
           DEPS aura_collision aura_character NEEDS_CAST)
-# The allocation test arms Eigen's guard; it needs the same Eigen configuration as the library.
-target_compile_definitions(collision_test PRIVATE EIGEN_RUNTIME_NO_MALLOC)

@@ -1,26 +1,12 @@
-// Solve allocates nothing in the steady state (STYLE.md, as Ceres TinySolver's test).
-//
-// Two independent guards around a second Solve:
-//  1. Eigen's runtime guard: EIGEN_RUNTIME_NO_MALLOC is defined here, in this translation unit
-//     only, before any Eigen include, with set_is_malloc_allowed(false). Eigen reports a
-//     forbidden allocation through eigen_assert, which Release (NDEBUG) compiles out, so this
-//     TU redefines eigen_assert to count failures. The guard only sees Eigen code compiled in
-//     this TU (inline code of our headers), not code compiled into libaura_ik.a.
-//  2. So the library itself is checked by counting every heap allocation of the process
-//     during the solve (tests/common/heap_counter.h: operator new always, the malloc family
-//     except under AddressSanitizer).
-#define EIGEN_RUNTIME_NO_MALLOC
-inline int aura_eigen_assert_failures = 0;
-#define eigen_assert(x)                        \
-  do {                                         \
-    if (!(x)) ++::aura_eigen_assert_failures;  \
-  } while (false)
-
+// Solve allocates nothing in the steady state (STYLE.md, as Ceres TinySolver's test), counted
+// by the heap counter of tests/common around a second Solve: every heap allocation of the
+// process (operator new always; the malloc family, where Eigen's allocations end, except under
+// AddressSanitizer), in every build type. Eigen is configured alike in every target (no
+// EIGEN_RUNTIME_NO_MALLOC, whose guard Release compiles out anyway).
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 
 #include <cstddef>
-#include <cstdio>
 #include <random>
 
 #include "core/ik/two_character_ik.h"
@@ -30,31 +16,13 @@ inline int aura_eigen_assert_failures = 0;
 namespace aura::ik {
 namespace {
 
-// Both guards armed for its lifetime; allocations() counts from its construction.
-struct Guard {
-  Guard() {
-    aura_eigen_assert_failures = 0;
-    Eigen::internal::set_is_malloc_allowed(false);
-  }
-  ~Guard() { Eigen::internal::set_is_malloc_allowed(true); }
-  long allocations() const { return heap.count(); }
-  testing_heap::AllocationCounter heap;
-};
-
-TEST(IkNoAlloc, GuardsAreLive) {
-  long allocations = 0;
-  int failures = 0;
-  {
-    Guard guard;
-    Eigen::MatrixXd m(20, 20);  // a deliberate allocation
-    m.setZero();
-    allocations = guard.allocations();
-    failures = aura_eigen_assert_failures;
-  }
-  EXPECT_GE(failures, 1);
-  if (testing_heap::CountsMalloc()) {
-    EXPECT_GE(allocations, 1);
-  }
+TEST(IkNoAlloc, CounterSeesEigenAllocations) {
+  if (!testing_heap::CountsMalloc()) GTEST_SKIP() << "the malloc family is not counted here";
+  const testing_heap::AllocationCounter allocations;
+  Eigen::MatrixXd m(20, 20);  // a deliberate allocation
+  m.setZero();
+  EXPECT_GE(allocations.count(), 1);
+  EXPECT_EQ(m.sum(), 0.0);
 }
 
 TEST(IkNoAlloc, SecondSolveAllocatesNothing) {
@@ -77,20 +45,12 @@ TEST(IkNoAlloc, SecondSolveAllocatesNothing) {
   const Pose sa2 = testing::RandomPose(&rng, {0, 0.95, 0}, 0.5);
   targets[0] = testing::TargetsFromPose(a.skeleton, sa2, {});
   IkSummary s;
-  long allocations = 0;
-  int failures = 0;
-  {
-    Guard guard;
-    s = ik.Solve(constraints, targets, &poses, &previous);
-    allocations = guard.allocations();
-    failures = aura_eigen_assert_failures;
-  }
-  std::printf("  guarded solve: %d iterations, cost %.4g -> %.4g, %ld heap allocations, %d "
-              "Eigen guard failures\n", s.iterations, s.initial_cost, s.final_cost,
-              allocations, failures);
+  const testing_heap::AllocationCounter allocations;
+  s = ik.Solve(constraints, targets, &poses, &previous);
+  const long n = allocations.count();
   EXPECT_GT(s.iterations, 0);
-  EXPECT_EQ(failures, 0);
-  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(n, 0) << s.iterations << " iterations, cost " << s.initial_cost << " -> "
+                  << s.final_cost;
 }
 
 }  // namespace

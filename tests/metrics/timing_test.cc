@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include "core/metrics/interaction_error.h"
 
 namespace aura::metrics {
@@ -31,11 +34,16 @@ TEST(Percentiles, EmptyAndSingle) {
   EXPECT_DOUBLE_EQ(s.max, 3.5);
 }
 
-TEST(Stopwatch, MeasuresForwardTime) {
+// A known sleep: the watch reads at least the time slept (a lower bound only: a loaded machine
+// may sleep much longer), and Restart starts it again from zero.
+TEST(Stopwatch, ReadsAtLeastTheTimeSleptAndRestarts) {
   Stopwatch watch;
-  volatile double sink = 0;
-  for (int i = 0; i < 100000; ++i) sink = sink + i;
-  EXPECT_GE(watch.ElapsedMs(), 0.0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const double slept_ms = watch.ElapsedMs();
+  EXPECT_GE(slept_ms, 50.0);
+  EXPECT_GE(watch.ElapsedMs(), slept_ms);  // steady: never goes back
+  watch.Restart();
+  EXPECT_LT(watch.ElapsedMs(), slept_ms);
 }
 
 // Weighted mean: (1 * 1 cm + 3 * 3 cm) / 4 = 2.5 cm over two frames; p95 unweighted.

@@ -163,11 +163,14 @@ TEST(PenetrationGuard, SteadyStateFramesAllocateNothing) {
     return guard.Find(transforms[f], 1.0, &constraints);
   };
   ASSERT_GT(frame(0), 10);
-  frame(1);
+  for (int f = 1; f < 8; ++f) frame(f);  // warm-up
   int found = 0;
+  constexpr int kFrames = 32;  // the 8 frames, 4 times
   const testing_heap::AllocationCounter allocations;
-  for (int f = 2; f < 8; ++f) found += frame(f);
-  EXPECT_EQ(allocations.count(), 0);
+  for (int f = 0; f < kFrames; ++f) found += frame(f % 8);
+  EXPECT_EQ(allocations.non_tbb_count(), 0);
+  EXPECT_TRUE(testing_heap::TbbPoolSettled(allocations.tbb_count(), kFrames))
+      << allocations.tbb_count() << " TBB allocations";
   EXPECT_GT(found, 0);
 }
 

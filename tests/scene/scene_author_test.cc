@@ -5,52 +5,19 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <map>
 
 #include "core/character/character_codec.h"
 #include "core/motion/canonical_clip.h"
 #include "core/scene/scene_output.h"
+#include "tests/scene/test_scenes.h"
 
 namespace aura::scene {
 namespace {
 
-std::string CastDir() {
-  const char* env = std::getenv("AURA_SCENE_CAST_DIR");  // developer override
-  return env ? env : AURA_TEST_CAST_DIR;
-}
+using testing_scene::Actors;
 
-const std::array<RuntimeCharacter, 2>& Actors() {
-  static const std::array<RuntimeCharacter, 2> actors = [] {
-    std::array<RuntimeCharacter, 2> a;
-    const char* names[2] = {"average_man", "average_woman"};
-    for (int i = 0; i < 2; ++i) {
-      auto model = LoadCharacterModel(CastDir() + "/" + names[i] + ".aura");
-      if (!model.ok()) {
-        ADD_FAILURE() << model.status();
-        return a;
-      }
-      a[i] = MakeRuntimeCharacter(*model);
-    }
-    return a;
-  }();
-  return actors;
-}
-
-const AuthoredScene& Scene(SceneKind kind) {
-  static std::map<SceneKind, AuthoredScene> cache;
-  auto it = cache.find(kind);
-  if (it == cache.end()) {
-    AuthorOptions options;
-    options.fps = 30;
-    options.seconds = 1.5;
-    auto scene = AuthorScene(kind, Actors(), options);
-    EXPECT_TRUE(scene.ok()) << scene.status();
-    it = cache.emplace(kind, scene.ok() ? *std::move(scene) : AuthoredScene{}).first;
-  }
-  return it->second;
-}
+const AuthoredScene& Scene(SceneKind kind) { return testing_scene::TestScene(kind); }
 
 class SceneAuthorTest : public testing::TestWithParam<SceneKind> {
  protected:
