@@ -44,9 +44,10 @@ const RuntimeCharacter* CastMember(const std::string& name, benchmark::State& st
   static const absl::StatusOr<AssetDirectory> cast = LoadAssetDirectory(g_assets);
   static std::map<std::string, RuntimeCharacter> loaded;
   if (!cast.ok()) {
-    state.SkipWithError(("no cast in " + g_assets + " (aura-build cast --out DIR, then --assets DIR): " +
-                         std::string(cast.status().message()))
-                            .c_str());
+    state.SkipWithError(
+        ("no cast in " + g_assets +
+         " (aura-build cast --out DIR, then --assets DIR): " + std::string(cast.status().message()))
+            .c_str());
     return nullptr;
   }
   auto it = loaded.find(name);
@@ -87,7 +88,9 @@ void BM_SkinVertices(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * body.skin.V.rows());
   state.counters["vertices"] = static_cast<double>(body.skin.V.rows());
 }
-BENCHMARK(BM_SkinVertices)->Name("Skinning/SkinVertices/average_man")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SkinVertices)
+    ->Name("Skinning/SkinVertices/average_man")
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_PoseCharacter(benchmark::State& state) {
   const RuntimeCharacter* c = CastMember("average_man", state);
@@ -101,7 +104,9 @@ void BM_PoseCharacter(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * c->model->aura.NumVertices());
   state.counters["aura_vertices"] = static_cast<double>(c->model->aura.NumVertices());
 }
-BENCHMARK(BM_PoseCharacter)->Name("Skinning/PoseCharacter/average_man")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PoseCharacter)
+    ->Name("Skinning/PoseCharacter/average_man")
+    ->Unit(benchmark::kMicrosecond);
 
 // Every 7th tet's centroid of the posed aura: points that lie in the aura, spread over it.
 struct LocateCase {
@@ -163,7 +168,9 @@ void BM_WalkToPoint(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(q.points.size()));
   state.counters["found"] = static_cast<double>(found) / static_cast<double>(q.points.size());
 }
-BENCHMARK(BM_WalkToPoint)->Name("Locate/WalkFromNeighbour/average_man")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WalkToPoint)
+    ->Name("Locate/WalkFromNeighbour/average_man")
+    ->Unit(benchmark::kMicrosecond);
 
 // The IK tests' two small characters (tests/ik/test_character.h) and a source motion that
 // interpolates between two random poses each: frame f's targets, and random constraints.
@@ -213,8 +220,7 @@ void BM_IkFrame(benchmark::State& state) {
     f = f + 1 < kFrames ? f + 1 : 1;
   }
   state.counters["unknowns"] = ik.num_parameters();
-  state.counters["iterations"] =
-      benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
+  state.counters["iterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_IkFrame)
     ->Name("Ik/Frame")
@@ -235,7 +241,12 @@ void BM_IkLinearise(benchmark::State& state) {
   }
   state.counters["unknowns"] = ik.num_parameters();
 }
-BENCHMARK(BM_IkLinearise)->Name("Ik/Linearise")->ArgName("fingers_frozen")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_IkLinearise)
+    ->Name("Ik/Linearise")
+    ->ArgName("fingers_frozen")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMicrosecond);
 
 // The same iteration's Cholesky factorisation of the damped J^T J.
 void BM_IkCholesky(benchmark::State& state) {
@@ -251,7 +262,12 @@ void BM_IkCholesky(benchmark::State& state) {
   }
   state.counters["unknowns"] = static_cast<double>(H.rows());
 }
-BENCHMARK(BM_IkCholesky)->Name("Ik/Cholesky")->ArgName("fingers_frozen")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_IkCholesky)
+    ->Name("Ik/Cholesky")
+    ->ArgName("fingers_frozen")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMicrosecond);
 
 // One body of the built-in model (the template is built once, outside the timing: seconds).
 void BM_MakeBody(benchmark::State& state) {

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-
 #include "core/body/proportions.h"
 #include "core/geometry/mesh_topology.h"
 #include "core/geometry/self_intersection.h"

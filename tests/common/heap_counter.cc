@@ -122,15 +122,14 @@ void* CountTbb(F allocate) {
 
 void* cache_aligned_allocate(std::size_t size) {
   using Fn = void*(std::size_t);
-  static Fn* next = reinterpret_cast<Fn*>(
-      dlsym(RTLD_NEXT, "_ZN3tbb6detail2r122cache_aligned_allocateEm"));
+  static Fn* next =
+      reinterpret_cast<Fn*>(dlsym(RTLD_NEXT, "_ZN3tbb6detail2r122cache_aligned_allocateEm"));
   return CountTbb([&] { return next(size); });
 }
 
 void* allocate_memory(std::size_t size) {
   using Fn = void*(std::size_t);
-  static Fn* next =
-      reinterpret_cast<Fn*>(dlsym(RTLD_NEXT, "_ZN3tbb6detail2r115allocate_memoryEm"));
+  static Fn* next = reinterpret_cast<Fn*>(dlsym(RTLD_NEXT, "_ZN3tbb6detail2r115allocate_memoryEm"));
   return CountTbb([&] { return next(size); });
 }
 }  // namespace tbb::detail::r1

@@ -25,8 +25,8 @@ using scene::SceneKind;
 using testing_retarget::Character;
 
 // The hug is the suite's (tests/scene/test_scenes.h); the sources are the actors it was
-// authored on. The first frames may allocate: TBB's worker threads and task pools, and the collision's
-// temporal coherence filling its buffers as the hands arrive.
+// authored on. The first frames may allocate: TBB's worker threads and task pools, and the
+// collision's temporal coherence filling its buffers as the hands arrive.
 constexpr int kWarmUpFrames = 3;
 
 // Heap allocations of one frame: TBB's task pool, and the rest.

@@ -28,7 +28,9 @@ std::string CachePath(const std::string& dir, SceneKind kind) {
 
 // JSON has no infinity (a region out of reach is infinitely far): such doubles go as strings.
 json Number(double d) { return std::isfinite(d) ? json(d) : json(std::to_string(d)); }
-double NumberFrom(const json& j) { return j.is_string() ? std::stod(j.get<std::string>()) : j.get<double>(); }
+double NumberFrom(const json& j) {
+  return j.is_string() ? std::stod(j.get<std::string>()) : j.get<double>();
+}
 
 json PoseToJson(const Pose& p) {
   json j = json::array({p.root_position.x(), p.root_position.y(), p.root_position.z()});
@@ -82,7 +84,8 @@ AuthoredScene SceneFromJson(SceneKind kind, const json& j) {
   for (const json& b : j.at("contact_phase")) s.contact_phase.push_back(b.get<bool>());
   for (const json& c : j.at("contact")) {
     scene::FrameContact contact;
-    for (const json& d : c.at("region_distance_m")) contact.region_distance_m.push_back(NumberFrom(d));
+    for (const json& d : c.at("region_distance_m"))
+      contact.region_distance_m.push_back(NumberFrom(d));
     contact.contact_distance_m = NumberFrom(c.at("contact_distance_m"));
     contact.penetration_m = NumberFrom(c.at("penetration_m"));
     s.contact.push_back(std::move(contact));

@@ -40,7 +40,8 @@ CharacterModelPtr Model(const std::string& name) {
   return m.ok() ? *m : nullptr;
 }
 
-// The suite's hug (tests/scene/test_scenes.h) as a Kinect v2 rig would record it, one serialised RetargetRequest per frame.
+// The suite's hug (tests/scene/test_scenes.h) as a Kinect v2 rig would record it, one serialised
+// RetargetRequest per frame.
 std::vector<std::string> HugRequests() {
   const std::array<RuntimeCharacter, 2>& actors = testing_scene::Actors();
   const AuthoredScene* scene = &testing_scene::TestScene(SceneKind::kHug);
@@ -82,9 +83,8 @@ struct StageAllocations {
 // Heap allocations of each frame after the warm-up.
 std::vector<StageAllocations> AllocationsPerFrame(int guard_rounds) {
   static const std::vector<std::string> requests = HugRequests();
-  absl::StatusOr<std::shared_ptr<const CharacterRegistry>> registry =
-      CharacterRegistry::FromModels(
-          {Model("average_man"), Model("average_woman"), Model("tall"), Model("heavy")});
+  absl::StatusOr<std::shared_ptr<const CharacterRegistry>> registry = CharacterRegistry::FromModels(
+      {Model("average_man"), Model("average_woman"), Model("tall"), Model("heavy")});
   EXPECT_TRUE(registry.ok()) << registry.status();
   if (!registry.ok() || requests.empty()) return {};
   SessionConfig config;
@@ -92,8 +92,7 @@ std::vector<StageAllocations> AllocationsPerFrame(int guard_rounds) {
   config.sources[1].character = (*registry)->Find("average_woman");
   config.targets = {(*registry)->Find("tall"), (*registry)->Find("heavy")};
   config.guard_rounds = guard_rounds;
-  absl::StatusOr<std::unique_ptr<RetargetSessionEngine>> engine =
-      AuraEngineFactory(*registry)();
+  absl::StatusOr<std::unique_ptr<RetargetSessionEngine>> engine = AuraEngineFactory(*registry)();
   EXPECT_TRUE(engine.ok()) << engine.status();
   if (!engine.ok()) return {};
   const absl::Status opened = (*engine)->Open(config);
@@ -114,7 +113,9 @@ std::vector<StageAllocations> AllocationsPerFrame(int guard_rounds) {
   for (size_t f = 0; f < requests.size(); ++f) {
     StageAllocations n;
     const testing_heap::AllocationCounter frame_allocations;
-    const auto non_tbb = [] { return testing_heap::Allocations() - testing_heap::TbbAllocations(); };
+    const auto non_tbb = [] {
+      return testing_heap::Allocations() - testing_heap::TbbAllocations();
+    };
     long mark = non_tbb();
     const auto stage = [&](long* out) {
       const long now = non_tbb();
@@ -158,11 +159,10 @@ void ExpectNoAllocation(const std::vector<StageAllocations>& per_frame) {
       [](const StageAllocations& a, const StageAllocations& b) { return a.total() < b.total(); });
   long tbb = 0, parse = 0;
   for (const StageAllocations& n : per_frame) tbb += n.tbb, parse = std::max(parse, n.parse);
-  EXPECT_EQ(worst->total(), 0) << "frame " << kWarmUpFrames + (worst - per_frame.begin())
-                               << " of " << kWarmUpFrames + per_frame.size()
-                               << " allocated: decode " << worst->decode << ", pending "
-                               << worst->pending << ", engine " << worst->engine
-                               << ", response " << worst->response;
+  EXPECT_EQ(worst->total(), 0) << "frame " << kWarmUpFrames + (worst - per_frame.begin()) << " of "
+                               << kWarmUpFrames + per_frame.size() << " allocated: decode "
+                               << worst->decode << ", pending " << worst->pending << ", engine "
+                               << worst->engine << ", response " << worst->response;
   EXPECT_TRUE(testing_heap::TbbPoolSettled(tbb, static_cast<long>(per_frame.size())))
       << tbb << " TBB allocations in " << per_frame.size() << " frames";
   std::printf("[server frame] parsing the request: up to %ld allocations per frame (oneof)\n",
