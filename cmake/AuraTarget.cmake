@@ -72,6 +72,6 @@ function(aura_test name)
   endif()
   # CMake's discovery marks a case skipped when its output has gtest's "[  SKIPPED ]" line.
   math(EXPR discovery_timeout "30 * ${AURA_TEST_TIMEOUT_SCALE}")
-  gtest_discover_tests(${name} TEST_PREFIX "${name}." EXTRA_ARGS --gtest_color=no
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." EXTRA_ARGS --gtest_color=no NO_PRETTY_VALUES
                        DISCOVERY_TIMEOUT ${discovery_timeout} PROPERTIES ${properties})
 endfunction()
