@@ -98,8 +98,8 @@ double ImplicitBody::Hand::Value(const Vec3& p) const {
   return v;
 }
 
-ImplicitBody::ImplicitBody(const Skeleton& sk, const BodyShape& shape, const BodyGirth& g, double U,
-                           double sole_y) {
+ImplicitBody::ImplicitBody(const Skeleton& sk, const BodyShape& shape, const BodyGirth& g,
+                           double U, double sole_y) {
   auto P = [&](int j) -> Vec3 { return sk.rest_positions.row(j).transpose(); };
   const double f = shape.female;
   auto mix = [&](double male, double female) { return male + f * (female - male); };
@@ -111,60 +111,50 @@ ImplicitBody::ImplicitBody(const Skeleton& sk, const BodyShape& shape, const Bod
   std::vector<Prim>& c = core_.prims;
   const double kt = 0.035 * U;
   c.push_back(Ellipsoid(kPelvis, P(kPelvis) + Vec3(0, -0.012 * U, -0.002 * U),
-                        U * Vec3(mix(0.085, 0.094) * hw * tg, 0.060, mix(0.060, 0.066) * tg), 0,
-                        e_trunk));
+                        U * Vec3(mix(0.085, 0.094) * hw * tg, 0.060, mix(0.060, 0.066) * tg),
+                        0, e_trunk));
   c.push_back(Ellipsoid(kSpine1, P(kSpine1) + Vec3(0, 0.01 * U, 0.004 * U),
-                        U * Vec3(mix(0.081, 0.068) * tg, 0.052, mix(0.056, 0.052) * tg), kt,
-                        e_trunk));
+                        U * Vec3(mix(0.081, 0.068) * tg, 0.052, mix(0.056, 0.052) * tg), kt, e_trunk));
   c.push_back(Ellipsoid(kSpine2, P(kSpine2) + Vec3(0, 0, 0.008 * U),
-                        U * Vec3(mix(0.084, 0.072) * tg, 0.056, mix(0.058, 0.052) * tg), kt,
-                        e_trunk));
+                        U * Vec3(mix(0.084, 0.072) * tg, 0.056, mix(0.058, 0.052) * tg), kt, e_trunk));
   // Abdomen in front of the lower spine: nearly flush on an average body, it carries the
   // extra girth of a heavy one forward and low, where the belly is.
   const double belly = std::max(0.0, tg - 1);
   c.push_back(Ellipsoid(kSpine1, P(kSpine1) + Vec3(0, -0.012 * U, (0.016 + 0.07 * belly) * U),
                         U * Vec3(0.066 * tg, 0.058 + 0.03 * belly, 0.044 * tg), 1.2 * kt, e_trunk));
-  c.push_back(Ellipsoid(
-      kSpine3, P(kSpine3) + Vec3(0, 0.022 * U, 0.002 * U),
-      U * Vec3(mix(0.090, 0.080) * sw * std::sqrt(tg), 0.074, mix(0.064, 0.058) * std::sqrt(tg)),
-      kt, e_trunk));
+  c.push_back(Ellipsoid(kSpine3, P(kSpine3) + Vec3(0, 0.022 * U, 0.002 * U),
+                        U * Vec3(mix(0.090, 0.080) * sw * std::sqrt(tg), 0.074, mix(0.064, 0.058) * std::sqrt(tg)), kt, e_trunk));
   for (int side = 0; side < 2; ++side) {
     const double sx = side == 0 ? 1 : -1;
     // Gluteal mass behind the hip joints; pectoral / breast in front of the chest.
     const Vec3 hip = P(side == 0 ? kLeftHip : kRightHip);
-    c.push_back(Ellipsoid(kPelvis,
-                          Vec3(0.62 * hip.x(), P(kPelvis).y() - 0.034 * U,
-                               P(kPelvis).z() - mix(0.026, 0.032) * U * tg),
+    c.push_back(Ellipsoid(kPelvis, Vec3(0.62 * hip.x(), P(kPelvis).y() - 0.034 * U, P(kPelvis).z() - mix(0.026, 0.032) * U * tg),
                           U * Vec3(0.048 * tg, 0.054, mix(0.038, 0.046) * tg), kt, e_trunk));
     const double chest_front = P(kSpine3).z() + 0.002 * U + mix(0.064, 0.058) * U * std::sqrt(tg);
     const Vec3 breast_r = U * Vec3(mix(0.046, 0.037), mix(0.036, 0.036), mix(0.013, 0.034)) * std::sqrt(tg);
-    c.push_back(
-        Ellipsoid(kSpine3,
-                  Vec3(sx * mix(0.048, 0.048) * U * sw, P(kSpine3).y() + mix(0.030, 0.012) * U,
-                       chest_front - mix(0.010, 0.018) * U),
-                  breast_r, mix(0.03, 0.02) * U, e_trunk * 0.8));
+    c.push_back(Ellipsoid(kSpine3, Vec3(sx * mix(0.048, 0.048) * U * sw, P(kSpine3).y() + mix(0.030, 0.012) * U,
+                                        chest_front - mix(0.010, 0.018) * U),
+                          breast_r, mix(0.03, 0.02) * U, e_trunk * 0.8));
     // Shoulder girdle: collar to shoulder (trapezius and deltoid).
     const int collar = side == 0 ? kLeftCollar : kRightCollar;
     const int shoulder = side == 0 ? kLeftShoulder : kRightShoulder;
     const Vec3 collar_root(sx * 0.012 * U, P(collar).y() - 0.006 * U, P(collar).z());
-    c.push_back(Cone(collar, collar_root, P(shoulder), 0.034 * U * std::sqrt(tg),
-                     mix(0.033, 0.029) * U * lg, kt, e_trunk));
+    c.push_back(Cone(collar, collar_root, P(shoulder), 0.034 * U * std::sqrt(tg), mix(0.033, 0.029) * U * lg, kt, e_trunk));
   }
   const Vec3 neck_base = P(kNeck) - Vec3(0, 0.03 * U, 0);
-  c.push_back(Cone(kNeck, neck_base, P(kHead), mix(0.033, 0.030) * U * tg,
-                   mix(0.030, 0.026) * U * eg, 0.025 * U, e_limb));
+  c.push_back(Cone(kNeck, neck_base, P(kHead), mix(0.033, 0.030) * U * tg, mix(0.030, 0.026) * U * eg,
+                   0.025 * U, e_limb));
   const Vec3 head = P(kHead);
   const double head_r = mix(1.0, 0.96) * U;
-  c.push_back(Ellipsoid(kHead, head + Vec3(0, 0.040 * U, 0.010 * U),
-                        Vec3(0.043 * head_r, 0.065 * U, 0.053 * head_r), 0.02 * U, e_face));
-  c.push_back(Ellipsoid(kHead, head + Vec3(0, 0.004 * U, 0.024 * U),
-                        Vec3(0.034 * head_r, 0.032 * U, 0.038 * head_r), 0.025 * U, e_face));
-  c.push_back(Cone(kHead, head + Vec3(0, 0.040 * U, 0.058 * head_r),
-                   head + Vec3(0, 0.019 * U, 0.064 * head_r), 0.004 * U, 0.0075 * U, 0.008 * U,
-                   e_face * 0.8));
+  c.push_back(Ellipsoid(kHead, head + Vec3(0, 0.040 * U, 0.010 * U), Vec3(0.043 * head_r, 0.065 * U, 0.053 * head_r),
+                        0.02 * U, e_face));
+  c.push_back(Ellipsoid(kHead, head + Vec3(0, 0.004 * U, 0.024 * U), Vec3(0.034 * head_r, 0.032 * U, 0.038 * head_r),
+                        0.025 * U, e_face));
+  c.push_back(Cone(kHead, head + Vec3(0, 0.040 * U, 0.058 * head_r), head + Vec3(0, 0.019 * U, 0.064 * head_r),
+                   0.004 * U, 0.0075 * U, 0.008 * U, e_face * 0.8));
   for (double sx : {1.0, -1.0}) {
-    c.push_back(Ellipsoid(kHead, head + Vec3(sx * 0.041 * head_r, 0.028 * U, -0.006 * U),
-                          U * Vec3(0.007, 0.017, 0.010), 0.005 * U, e_face * 0.8));
+    c.push_back(Ellipsoid(kHead, head + Vec3(sx * 0.041 * head_r, 0.028 * U, -0.006 * U), U * Vec3(0.007, 0.017, 0.010),
+                          0.005 * U, e_face * 0.8));
   }
   core_.Seal();
   hip_blend_ = 0.03 * U;
@@ -177,14 +167,10 @@ ImplicitBody::ImplicitBody(const Skeleton& sk, const BodyShape& shape, const Bod
     const int o = left ? 0 : 1;  // left/right joint enums alternate for limbs
     // Leg: thigh, shin (+ calf), heel, foot, toes.
     Part& leg = legs_[side];
-    const Vec3 hip = P(kLeftHip + o), knee = P(kLeftKnee + o), ankle = P(kLeftAnkle + o),
-               ball = P(kLeftFoot + o);
-    leg.prims.push_back(Cone(kLeftHip + o, hip + Vec3(0, 0.02 * U, 0), knee,
-                             mix(0.052, 0.056) * U * lg, 0.031 * U * lg, 0, e_limb));
-    leg.prims.push_back(
-        Cone(kLeftKnee + o, knee, ankle, 0.031 * U * lg, 0.0175 * U * eg, 0.02 * U, e_limb));
-    leg.prims.push_back(Ellipsoid(kLeftKnee + o,
-                                  knee + 0.3 * (ankle - knee) + Vec3(0, 0, -0.011 * U),
+    const Vec3 hip = P(kLeftHip + o), knee = P(kLeftKnee + o), ankle = P(kLeftAnkle + o), ball = P(kLeftFoot + o);
+    leg.prims.push_back(Cone(kLeftHip + o, hip + Vec3(0, 0.02 * U, 0), knee, mix(0.052, 0.056) * U * lg, 0.031 * U * lg, 0, e_limb));
+    leg.prims.push_back(Cone(kLeftKnee + o, knee, ankle, 0.031 * U * lg, 0.0175 * U * eg, 0.02 * U, e_limb));
+    leg.prims.push_back(Ellipsoid(kLeftKnee + o, knee + 0.3 * (ankle - knee) + Vec3(0, 0, -0.011 * U),
                                   U * Vec3(0.027 * lg, 0.07, 0.027 * lg), 0.02 * U, e_limb));
     Eigen::Matrix3d foot_axes;
     Vec3 fwd = ball - ankle;
@@ -196,27 +182,22 @@ ImplicitBody::ImplicitBody(const Skeleton& sk, const BodyShape& shape, const Bod
     foot_axes.row(2) = fwd.transpose();
     const Vec3 heel = ankle + Vec3(0, 0, 0) - 0.028 * U * fwd;
     const Vec3 heel_low(heel.x(), sole_y + 0.026 * U, heel.z());
-    leg.prims.push_back(
-        Cone(kLeftAnkle + o, ankle, heel_low, 0.019 * U * eg, 0.024 * U * eg, 0.012 * U, e_foot));
+    leg.prims.push_back(Cone(kLeftAnkle + o, ankle, heel_low, 0.019 * U * eg, 0.024 * U * eg, 0.012 * U, e_foot));
     const Vec3 mid_foot = 0.5 * (heel_low + ball);
     const double foot_len = (ball - heel_low).dot(fwd);
     leg.prims.push_back(Ellipsoid(kLeftAnkle + o, Vec3(mid_foot.x(), sole_y, mid_foot.z()),
-                                  U * Vec3(0.030 * eg, 0.038 * eg, 0.5 * foot_len / U + 0.018),
-                                  0.022 * U, e_foot, foot_axes));
+                                  U * Vec3(0.030 * eg, 0.038 * eg, 0.5 * foot_len / U + 0.018), 0.022 * U, e_foot,
+                                  foot_axes));
     const double toe_half_h = 0.012 * U * eg;
-    leg.prims.push_back(
-        Box(kLeftFoot + o, Vec3(ball.x(), sole_y + toe_half_h, ball.z()) + 0.018 * U * fwd,
-            foot_axes, Vec3(0.026 * U * eg, toe_half_h, 0.030 * U), 0.0105 * U, 0.02 * U, e_foot));
+    leg.prims.push_back(Box(kLeftFoot + o, Vec3(ball.x(), sole_y + toe_half_h, ball.z()) + 0.018 * U * fwd, foot_axes,
+                            Vec3(0.026 * U * eg, toe_half_h, 0.030 * U), 0.0105 * U, 0.02 * U, e_foot));
     leg.Seal();
 
     // Arm: upper arm and forearm.
     Part& arm = arms_[side];
-    const Vec3 shoulder = P(kLeftShoulder + o), elbow = P(kLeftElbow + o),
-               wrist = P(kLeftWrist + o);
-    arm.prims.push_back(Cone(kLeftShoulder + o, shoulder, elbow, mix(0.029, 0.026) * U * lg,
-                             mix(0.020, 0.018) * U * lg, 0, e_limb));
-    arm.prims.push_back(Cone(kLeftElbow + o, elbow, wrist, mix(0.0225, 0.020) * U * lg,
-                             mix(0.0145, 0.013) * U * eg, 0.015 * U, e_limb));
+    const Vec3 shoulder = P(kLeftShoulder + o), elbow = P(kLeftElbow + o), wrist = P(kLeftWrist + o);
+    arm.prims.push_back(Cone(kLeftShoulder + o, shoulder, elbow, mix(0.029, 0.026) * U * lg, mix(0.020, 0.018) * U * lg, 0, e_limb));
+    arm.prims.push_back(Cone(kLeftElbow + o, elbow, wrist, mix(0.0225, 0.020) * U * lg, mix(0.0145, 0.013) * U * eg, 0.015 * U, e_limb));
     arm.Seal();
 
     // Hand: palm box plus five finger chains, each blended only with the palm.
@@ -230,9 +211,8 @@ ImplicitBody::ImplicitBody(const Skeleton& sk, const BodyShape& shape, const Bod
     const int hj = left ? 0 : kRightIndex1 - kLeftIndex1;
     const double e_palm = 0.35, e_finger = 0.25;
     const Vec3 palm_c = wrist + hl * (0.235 * hf.u - 0.035 * hf.s);
-    hand.palm.prims.push_back(Box(kLeftWrist + o, palm_c, hand_axes,
-                                  hl * Vec3(0.235, 0.205, mix(0.072, 0.066) * eg), 0.05 * hl, 0,
-                                  e_palm));
+    hand.palm.prims.push_back(Box(kLeftWrist + o, palm_c, hand_axes, hl * Vec3(0.235, 0.205, mix(0.072, 0.066) * eg), 0.05 * hl,
+                                  0, e_palm));
     hand.palm.Seal();
     const double finger_scale[5] = {1.0, 1.03, 0.86, 0.96, 1.22};
     for (int i = 0; i < 5; ++i) {
@@ -249,8 +229,7 @@ ImplicitBody::ImplicitBody(const Skeleton& sk, const BodyShape& shape, const Bod
       hand.web[i] = (i == 4 ? 0.06 : 0.035) * hl;
     }
     hand.bound.prims = hand.palm.prims;
-    for (const Part& fp : hand.fingers)
-      hand.bound.prims.insert(hand.bound.prims.end(), fp.prims.begin(), fp.prims.end());
+    for (const Part& fp : hand.fingers) hand.bound.prims.insert(hand.bound.prims.end(), fp.prims.begin(), fp.prims.end());
     hand.bound.Seal();
   }
 
