@@ -10,7 +10,7 @@
 #include "core/character/character_builder.h"
 #include "core/motion/capture_layouts.h"
 #include "core/motion/joint_position_fit.h"
-#include "core/motion/position_skeleton.h"
+#include "core/motion/skeleton_from_positions.h"
 #include "core/retarget/retarget_session.h"
 
 namespace aura::server {
@@ -36,7 +36,9 @@ class SourceBodyFactory {
             "' on this server, so no body can be fitted to a described skeleton; name a "
             "source character instead"));
       }
-      family_ = FamilyTemplateFromModel(*tmpl);
+      absl::StatusOr<std::shared_ptr<const FamilyTemplate>> family = FamilyTemplateFromModel(*tmpl);
+      if (!family.ok()) return family.status();
+      family_ = *std::move(family);
     }
     Body body = body_model_->MakeBodyForSkeleton(skeleton, BuiltInCast().front());
     body.name = name;

@@ -5,7 +5,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "core/motion/bone_direction_retarget.h"
-#include "core/motion/source_actor_skeleton.h"
+#include "core/motion/skeleton_from_bvh.h"
 
 namespace aura::client {
 namespace {
@@ -20,7 +20,7 @@ absl::StatusOr<SourcePair> LoadSourcePair(const std::array<std::string, 2>& bvh_
   for (int i = 0; i < 2; ++i) {
     absl::StatusOr<BvhClip> clip = ReadBvhFile(bvh_paths[i]);
     if (!clip.ok()) return clip.status();
-    absl::StatusOr<SourceSkeleton> map = AutoMapSourceSkeleton(*clip);
+    absl::StatusOr<BvhJointMapping> map = AutoMapBvhJoints(*clip);
     if (!map.ok()) {
       return absl::Status(map.status().code(), absl::StrCat(bvh_paths[i], ": ", map.status().message()));
     }
@@ -68,8 +68,8 @@ absl::StatusOr<std::array<Skeleton, 2>> FitActorSkeletons(const SourcePair& pair
                                                           const Skeleton& template_skeleton) {
   std::array<Skeleton, 2> out;
   for (int i = 0; i < 2; ++i) {
-    absl::StatusOr<Skeleton> s =
-        EstimateSourceActorSkeleton(pair.clip[i], pair.map[i], pair.scale_m_per_unit, template_skeleton);
+    absl::StatusOr<Skeleton> s = EstimateSkeletonFromBvh(pair.clip[i], pair.map[i],
+                                                         pair.scale_m_per_unit, template_skeleton);
     if (!s.ok()) return s.status();
     out[i] = *std::move(s);
   }

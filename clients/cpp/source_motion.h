@@ -9,14 +9,14 @@
 
 #include "absl/status/statusor.h"
 #include "core/motion/bvh.h"
-#include "core/motion/source_skeleton.h"
+#include "core/motion/bvh_joint_mapping.h"
 #include "core/skeleton/skeleton.h"
 
 namespace aura::client {
 
 struct SourcePair {
   std::array<BvhClip, 2> clip;         // actor A, actor B; one shared world frame
-  std::array<SourceSkeleton, 2> map;   // BVH joint -> canonical joint
+  std::array<BvhJointMapping, 2> map;  // BVH joint -> canonical joint
   double scale_m_per_unit = 1;         // one scale for both actors (they share a frame)
   std::string scale_rule;              // how the scale was chosen, for the log
   double frame_time_s = 0;             // actor A's; both clips are assumed to share it
@@ -32,7 +32,7 @@ absl::StatusOr<SourcePair> LoadSourcePair(const std::array<std::string, 2>& bvh_
 absl::StatusOr<std::array<std::vector<Pose>, 2>> SourcePoses(
     const SourcePair& pair, const std::array<Skeleton, 2>& source_skeletons);
 
-// The actor's own skeleton from the BVH rest offsets (source_actor_skeleton.h), with the
+// The actor's own skeleton from the BVH rest offsets (skeleton_from_bvh.h), with the
 // unmapped joints placed from `template_skeleton` (the server's family template).
 absl::StatusOr<std::array<Skeleton, 2>> FitActorSkeletons(const SourcePair& pair,
                                                           const Skeleton& template_skeleton);

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <limits>
 #include <sstream>
-#include <stdexcept>
 #include <utility>
 
 #include <Eigen/Geometry>
@@ -36,17 +35,24 @@ Eigen::Matrix3d ClosestRotation(const Eigen::Matrix3d& F) {
 
 }  // namespace
 
-ArapFitter::ArapFitter(const AuraMesh& aura)
-    : rest_(aura.V), T_(aura.T), num_fixed_(aura.num_skin_vertices),
-      grads_(ComputeTetGradients(aura.V, aura.T)) {
-  if (num_fixed_ <= 0 || num_fixed_ >= rest_.rows())
-    throw std::invalid_argument("ArapFitter: need 0 < num_skin_vertices < #V");
-  vertex_tets_ = TetsAroundVertices(T_, num_vertices());
-  solver_ = std::make_shared<Solver>();
-  solver_->compute(FreeBlock(Eigen::VectorXd::Ones(T_.rows()), &K_fs_));
-  if (solver_->info() != Eigen::Success)
-    throw std::runtime_error("ArapFitter: the pinned stiffness matrix is not positive definite "
-                             "(a free vertex not connected to the skin?)");
+absl::StatusOr<ArapFitter> ArapFitter::Create(const AuraMesh& aura) {
+  if (aura.num_skin_vertices <= 0 || aura.num_skin_vertices >= aura.V.rows())
+    return absl::InvalidArgumentError("ArapFitter: need 0 < num_skin_vertices < #V");
+  absl::StatusOr<TetGradients> grads = ComputeTetGradients(aura.V, aura.T);
+  if (!grads.ok()) return grads.status();
+  ArapFitter f;
+  f.rest_ = aura.V;
+  f.T_ = aura.T;
+  f.num_fixed_ = aura.num_skin_vertices;
+  f.grads_ = *std::move(grads);
+  f.vertex_tets_ = TetsAroundVertices(f.T_, f.num_vertices());
+  f.solver_ = std::make_shared<Solver>();
+  f.solver_->compute(f.FreeBlock(Eigen::VectorXd::Ones(f.T_.rows()), &f.K_fs_));
+  if (f.solver_->info() != Eigen::Success)
+    return absl::InternalError(
+        "ArapFitter: the pinned stiffness matrix is not positive definite "
+        "(a free vertex not connected to the skin?)");
+  return f;
 }
 
 SparseMatrix ArapFitter::FreeBlock(const Eigen::VectorXd& w, SparseMatrix* K_fs) const {
@@ -209,12 +215,12 @@ std::vector<int> ArapFitter::FreeVerticesAround(const std::vector<int>& tets, in
   return out;
 }
 
-std::string ArapFitter::Fit(const Vertices& skin, const ArapOptions& options, Vertices* out,
-                            ArapReport* report) const {
+absl::Status ArapFitter::Fit(const Vertices& skin, const ArapOptions& options, Vertices* out,
+                             ArapReport* report) const {
   const auto start = std::chrono::steady_clock::now();
   if (skin.rows() != num_fixed_)
-    return "FitAura: character skin has " + std::to_string(skin.rows()) + " vertices, the " +
-           "template " + std::to_string(num_fixed_);
+    return absl::InvalidArgumentError("FitAura: character skin has " + std::to_string(skin.rows()) +
+                                      " vertices, the template " + std::to_string(num_fixed_));
   const int nf = num_vertices() - num_fixed_;
   ArapReport rep;
   // Initial guess: harmonic interpolation of the skin displacements, K_ff u_f = -K_fs u_s,
@@ -229,17 +235,18 @@ std::string ArapFitter::Fit(const Vertices& skin, const ArapOptions& options, Ve
   return Finish(options, /*repair=*/false, start, &x, std::move(rep), report);
 }
 
-std::string ArapFitter::Repair(const ArapOptions& options, Vertices* x, ArapReport* report) const {
+absl::Status ArapFitter::Repair(const ArapOptions& options, Vertices* x, ArapReport* report) const {
   const auto start = std::chrono::steady_clock::now();
   if (x->rows() != num_vertices())
-    return "FitAura: the fit to repair has " + std::to_string(x->rows()) + " vertices, the " +
-           "template aura " + std::to_string(num_vertices());
+    return absl::InvalidArgumentError("FitAura: the fit to repair has " +
+                                      std::to_string(x->rows()) + " vertices, the template aura " +
+                                      std::to_string(num_vertices()));
   return Finish(options, /*repair=*/true, start, x, ArapReport{}, report);
 }
 
-std::string ArapFitter::Finish(const ArapOptions& options, bool repair,
-                               std::chrono::steady_clock::time_point start, Vertices* x_ptr,
-                               ArapReport rep, ArapReport* report) const {
+absl::Status ArapFitter::Finish(const ArapOptions& options, bool repair,
+                                std::chrono::steady_clock::time_point start, Vertices* x_ptr,
+                                ArapReport rep, ArapReport* report) const {
   Vertices& x = *x_ptr;
   const int nf = num_vertices() - num_fixed_;
   Eigen::VectorXd w = Eigen::VectorXd::Ones(T_.rows());
@@ -277,7 +284,8 @@ std::string ArapFitter::Finish(const ArapOptions& options, bool repair,
       if (near[T_(t, 0)] || near[T_(t, 1)] || near[T_(t, 2)] || near[T_(t, 3)]) w[t] *= 10;
     SparseMatrix K_fs;
     Solver solver(FreeBlock(w, &K_fs));
-    if (solver.info() != Eigen::Success) return "FitAura: refactorisation failed";
+    if (solver.info() != Eigen::Success)
+      return absl::InternalError("FitAura: refactorisation failed");
     rep.iterations +=
         Iterate(solver, K_fs, w, options, 2 * options.max_iterations, &x, &rep.last_step_m);
     bad.clear();
@@ -322,16 +330,17 @@ std::string ArapFitter::Finish(const ArapOptions& options, bool repair,
         << where.max().x() << "], y [" << where.min().y() << ", " << where.max().y() << "], z ["
         << where.min().z() << ", " << where.max().z() << "] m; the character's skin is probably "
         << "too far from the template's (or self-intersecting)";
-    return msg.str();
+    return absl::FailedPreconditionError(msg.str());
   }
-  return "";
+  return absl::OkStatus();
 }
 
-Vertices FitAuraToSkin(const AuraMesh& template_aura, const Vertices& character_skin,
-                       const ArapOptions& options) {
+absl::StatusOr<Vertices> FitAuraToSkin(const AuraMesh& template_aura,
+                                       const Vertices& character_skin, const ArapOptions& options) {
+  absl::StatusOr<ArapFitter> fitter = ArapFitter::Create(template_aura);
+  if (!fitter.ok()) return fitter.status();
   Vertices out;
-  const std::string err = ArapFitter(template_aura).Fit(character_skin, options, &out);
-  if (!err.empty()) throw std::runtime_error(err);
+  if (absl::Status s = fitter->Fit(character_skin, options, &out); !s.ok()) return s;
   return out;
 }
 

@@ -13,6 +13,8 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCholesky>
 
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
 #include "core/aura/aura_mesh.h"
 #include "core/aura/tet_fem.h"
 
@@ -57,29 +59,33 @@ struct ArapReport {
 class ArapFitter {
  public:
   // template_aura: V (rest, character frame), T positive, num_skin_vertices pinned rows.
-  explicit ArapFitter(const AuraMesh& template_aura);
+  // INVALID_ARGUMENT for a bad mesh, INTERNAL when the pinned system cannot be factorised.
+  static absl::StatusOr<ArapFitter> Create(const AuraMesh& template_aura);
 
   // character_skin: num_skin_vertices x 3, metres, the character's rest frame, same vertex
   // order as the template skin. out: #V x 3, rows [0, num_skin) == character_skin exactly.
-  // Returns "" on success, else why the fit has inverted/degenerate tets after the fallback.
-  std::string Fit(const Vertices& character_skin, const ArapOptions& options, Vertices* out,
-                  ArapReport* report = nullptr) const;
+  // FAILED_PRECONDITION saying why when the fit has inverted/degenerate tets after the
+  // fallbacks (*out and *report are filled all the same); INVALID_ARGUMENT for a skin of the
+  // wrong size.
+  absl::Status Fit(const Vertices& character_skin, const ArapOptions& options, Vertices* out,
+                   ArapReport* report = nullptr) const;
 
   // Continues a fit from *x (#V x 3, its skin rows kept as they are), e.g. a fit of the same
   // skin made before tets were removed from the template, rows renumbered: only the untangling
   // fallbacks run, on the tets at or below the volume bound (no ARAP iterations, which would
   // undo the fit, and no stiffening). Returns and reports as Fit.
-  std::string Repair(const ArapOptions& options, Vertices* x, ArapReport* report = nullptr) const;
+  absl::Status Repair(const ArapOptions& options, Vertices* x, ArapReport* report = nullptr) const;
 
   int num_vertices() const { return static_cast<int>(rest_.rows()); }
   int num_skin_vertices() const { return num_fixed_; }
 
  private:
+  ArapFitter() = default;
   // After the ARAP iterations (counted in rep): the fallbacks, the report (to *report) and the
   // failure message. A `repair` works on the folded tets only and does not stiffen.
-  std::string Finish(const ArapOptions& options, bool repair,
-                     std::chrono::steady_clock::time_point start, Vertices* x, ArapReport rep,
-                     ArapReport* report) const;
+  absl::Status Finish(const ArapOptions& options, bool repair,
+                      std::chrono::steady_clock::time_point start, Vertices* x, ArapReport rep,
+                      ArapReport* report) const;
   // Runs local/global iterations from *x with the factor `solver` of K_ff (weighted by w).
   int Iterate(const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& solver,
               const Eigen::SparseMatrix<double>& K_fs, const Eigen::VectorXd& w,
@@ -105,9 +111,10 @@ class ArapFitter {
   std::shared_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> solver_;
 };
 
-// One-shot convenience: ArapFitter(template_aura).Fit(...). Throws std::runtime_error with
-// the fitter's message if the result would hold an inverted or degenerate tet.
-Vertices FitAuraToSkin(const AuraMesh& template_aura, const Vertices& character_skin,
-                       const ArapOptions& options = {});
+// One-shot convenience: ArapFitter::Create(template_aura), then Fit(...); fails as those do
+// (FAILED_PRECONDITION if the result would hold an inverted or degenerate tet).
+absl::StatusOr<Vertices> FitAuraToSkin(const AuraMesh& template_aura,
+                                       const Vertices& character_skin,
+                                       const ArapOptions& options = {});
 
 }  // namespace aura

@@ -1,7 +1,6 @@
 #include "core/aura/aura_weights.h"
 
 #include <chrono>
-#include <stdexcept>
 #include <vector>
 
 #include <Eigen/SparseCholesky>
@@ -12,13 +11,17 @@
 
 namespace aura {
 
-SkinWeights ComputeAuraWeights(const Vertices& V, const Tetrahedra& T, int ns,
-                               const SkinWeights& skin_weights, AuraWeightsReport* report) {
+absl::StatusOr<SkinWeights> ComputeAuraWeights(const Vertices& V, const Tetrahedra& T, int ns,
+                                               const SkinWeights& skin_weights,
+                                               AuraWeightsReport* report) {
   const auto start = std::chrono::steady_clock::now();
   const int nv = static_cast<int>(V.rows()), nf = nv - ns;
   if (skin_weights.NumVertices() != ns || ns <= 0 || nf <= 0)
-    throw std::invalid_argument("ComputeAuraWeights: need one skin weight row per skin vertex");
-  const TetGradients grads = ComputeTetGradients(V, T);
+    return absl::InvalidArgumentError(
+        "ComputeAuraWeights: need one skin weight row per skin vertex");
+  const absl::StatusOr<TetGradients> grads_or = ComputeTetGradients(V, T);
+  if (!grads_or.ok()) return grads_or.status();
+  const TetGradients& grads = *grads_or;
   const Eigen::SparseMatrix<double> K = StiffnessMatrix(grads, T, nv);
   const Eigen::VectorXd m = LumpedMass(grads, T, nv);
   // Q = K M^-1 K over ALL vertices: the skin rows of M^-1 stay in the product, which is what
@@ -46,7 +49,7 @@ SkinWeights ComputeAuraWeights(const Vertices& V, const Tetrahedra& T, int ns,
   for (int i = 0; i < nf; ++i) Q_reg.coeffRef(i, i) += shift;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(Q_reg);
   if (solver.info() != Eigen::Success)
-    throw std::runtime_error("ComputeAuraWeights: bi-Laplacian factorisation failed");
+    return absl::InternalError("ComputeAuraWeights: bi-Laplacian factorisation failed");
   const Eigen::MatrixXd rhs = -(Q_fs * bc);
   const Eigen::MatrixXd free_w = solver.solve(rhs);
 
@@ -73,12 +76,15 @@ SkinWeights ComputeAuraWeights(const Vertices& V, const Tetrahedra& T, int ns,
   return out;
 }
 
-void AttachAuraSkinning(const SkinWeights& skin_weights, AuraMesh* aura,
-                        AuraWeightsReport* report) {
-  aura->weights =
+absl::Status AttachAuraSkinning(const SkinWeights& skin_weights, AuraMesh* aura,
+                                AuraWeightsReport* report) {
+  absl::StatusOr<SkinWeights> weights =
       ComputeAuraWeights(aura->V, aura->T, aura->num_skin_vertices, skin_weights, report);
+  if (!weights.ok()) return weights.status();
+  aura->weights = *std::move(weights);
   aura->vertex_part = VertexParts(aura->weights);
   aura->tet_part = TetParts(aura->T, aura->vertex_part);
+  return absl::OkStatus();
 }
 
 }  // namespace aura

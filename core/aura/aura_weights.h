@@ -11,6 +11,8 @@
 // clamp changes the weights only there.
 #pragma once
 
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
 #include "core/aura/aura_mesh.h"
 #include "core/skinning/skin_weights.h"
 
@@ -25,14 +27,17 @@ struct AuraWeightsReport {
 // V, T: the aura's rest geometry (T positive); the first num_skin_vertices rows of V are the
 // skin, whose weights are `skin_weights` (one row per skin vertex). Returns one row per vertex
 // of V: at most 4 influences, each in [0, 1], summing to 1, sorted; rows of skin vertices are
-// copied from `skin_weights` exactly.
-SkinWeights ComputeAuraWeights(const Vertices& V, const Tetrahedra& T, int num_skin_vertices,
-                               const SkinWeights& skin_weights,
-                               AuraWeightsReport* report = nullptr);
+// copied from `skin_weights` exactly. INVALID_ARGUMENT for a skin weight count that does not
+// match or a non-positive tet; INTERNAL when the bi-Laplacian cannot be factorised.
+absl::StatusOr<SkinWeights> ComputeAuraWeights(const Vertices& V, const Tetrahedra& T,
+                                               int num_skin_vertices,
+                                               const SkinWeights& skin_weights,
+                                               AuraWeightsReport* report = nullptr);
 
 // Fills aura->weights (ComputeAuraWeights), aura->vertex_part and aura->tet_part
-// (body_parts.h) from the skin's weights; V, T and num_skin_vertices must be set.
-void AttachAuraSkinning(const SkinWeights& skin_weights, AuraMesh* aura,
-                        AuraWeightsReport* report = nullptr);
+// (body_parts.h) from the skin's weights; V, T and num_skin_vertices must be set. Fails as
+// ComputeAuraWeights.
+absl::Status AttachAuraSkinning(const SkinWeights& skin_weights, AuraMesh* aura,
+                                AuraWeightsReport* report = nullptr);
 
 }  // namespace aura

@@ -20,6 +20,7 @@
 #include <functional>
 #include <string_view>
 
+#include "absl/status/statusor.h"
 #include "core/aura/aura_mesh.h"
 #include "core/aura/aura_options.h"
 
@@ -47,10 +48,11 @@ struct AuraBuildReport {
 
 // skin: closed, outward-oriented 2-manifold, metres, character (rest) frame. Returns V, T,
 // num_skin_vertices, outer_faces and rest_signed_distance filled (weights and parts empty).
-// Throws std::invalid_argument for a bad skin or options, std::runtime_error when a stage
-// fails (tetgen missing or failing, boundary changed, quality bound not met) with the reason.
-AuraMesh BuildTemplateAura(const TriMesh& skin, const AuraOptions& options,
-                           const ProgressCallback& progress = {},
-                           AuraBuildReport* report = nullptr);
+// INVALID_ARGUMENT for a bad skin or options, NOT_FOUND when the tetgen program is missing,
+// INTERNAL when a stage fails (tetgen failing, boundary changed, quality bound not met), each
+// with the reason.
+absl::StatusOr<AuraMesh> BuildTemplateAura(const TriMesh& skin, const AuraOptions& options,
+                                           const ProgressCallback& progress = {},
+                                           AuraBuildReport* report = nullptr);
 
 }  // namespace aura

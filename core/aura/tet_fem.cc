@@ -1,13 +1,12 @@
 #include "core/aura/tet_fem.h"
 
-#include <stdexcept>
 #include <string>
 
 #include <Eigen/LU>
 
 namespace aura {
 
-TetGradients ComputeTetGradients(const Vertices& V, const Tetrahedra& T) {
+absl::StatusOr<TetGradients> ComputeTetGradients(const Vertices& V, const Tetrahedra& T) {
   TetGradients out;
   out.gradients.resize(T.rows());
   out.volumes.resize(T.rows());
@@ -17,8 +16,8 @@ TetGradients ComputeTetGradients(const Vertices& V, const Tetrahedra& T) {
     for (int k = 0; k < 3; ++k) Dm.col(k) = V.row(T(t, k + 1)).transpose() - x0;
     const double vol = Dm.determinant() / 6.0;
     if (!(vol > 0))
-      throw std::invalid_argument("ComputeTetGradients: tet " + std::to_string(t) +
-                                  " has signed volume " + std::to_string(vol));
+      return absl::InvalidArgumentError("ComputeTetGradients: tet " + std::to_string(t) +
+                                        " has signed volume " + std::to_string(vol));
     // F = Ds Dm^-1 = sum_k (x_k - x_0) B.row(k-1): g_k = B.row(k-1), g_0 = -sum g_k.
     const Eigen::Matrix3d B = Dm.inverse();
     Eigen::Matrix<double, 4, 3>& G = out.gradients[t];

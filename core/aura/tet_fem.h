@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include "absl/status/statusor.h"
 #include "core/common/types.h"
 
 namespace aura {
@@ -18,9 +19,9 @@ struct TetGradients {
   Eigen::VectorXd volumes;
 };
 
-// Requires positively oriented tets with volume > 0; throws std::invalid_argument otherwise
-// (the FEM matrices of an inverted tet are meaningless).
-TetGradients ComputeTetGradients(const Vertices& V, const Tetrahedra& T);
+// Requires positively oriented tets with volume > 0; INVALID_ARGUMENT otherwise (the FEM
+// matrices of an inverted tet are meaningless).
+absl::StatusOr<TetGradients> ComputeTetGradients(const Vertices& V, const Tetrahedra& T);
 
 // Stiffness (cotangent Laplacian) K_ij = sum_t w_t vol_t g_i . g_j, #V x #V, symmetric
 // positive semi-definite with constants in its kernel. tet_weight: optional per-tet factor

@@ -11,7 +11,6 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <stdexcept>
 
 extern char** environ;
 
@@ -47,25 +46,32 @@ std::string Tail(const fs::path& log, size_t max_chars = 1500) {
   return s.size() > max_chars ? "..." + s.substr(s.size() - max_chars) : s;
 }
 
-// RAII temporary directory: removed on every exit path.
+absl::Status Failed(const std::string& what) { return absl::InternalError("RunTetgen: " + what); }
+
+// RAII temporary directory: removed on every exit path once Create succeeded.
 struct TempDir {
   fs::path path;
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "aura_tetgen_XXXXXX").string();
-    if (::mkdtemp(tmpl.data()) == nullptr)
-      throw std::runtime_error("RunTetgen: cannot create a temporary directory in " +
-                               fs::temp_directory_path().string());
-    path = tmpl;
-  }
+  TempDir() = default;
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
   ~TempDir() {
     std::error_code ec;
-    fs::remove_all(path, ec);
+    if (!path.empty()) fs::remove_all(path, ec);
+  }
+  absl::Status Create() {
+    std::error_code ec;
+    const fs::path tmp = fs::temp_directory_path(ec);
+    std::string tmpl = (tmp / "aura_tetgen_XXXXXX").string();
+    if (ec || ::mkdtemp(tmpl.data()) == nullptr)
+      return Failed("cannot create a temporary directory in " + tmp.string());
+    path = tmpl;
+    return absl::OkStatus();
   }
 };
 
-void WriteSmesh(const TetgenInput& in, const fs::path& file) {
+absl::Status WriteSmesh(const TetgenInput& in, const fs::path& file) {
   std::FILE* f = std::fopen(file.c_str(), "w");
-  if (f == nullptr) throw std::runtime_error("RunTetgen: cannot write " + file.string());
+  if (f == nullptr) return Failed("cannot write " + file.string());
   // Part 1: nodes, numbered from 0 so TetGen's output uses our indices; the interior points
   // follow as isolated nodes of the PLC, which TetGen keeps as vertices in this order. (Its
   // -i path, which inserts them after the boundary recovery and hole removal, crashes
@@ -89,6 +95,7 @@ void WriteSmesh(const TetgenInput& in, const fs::path& file) {
     std::fprintf(f, "%d %.17g %.17g %.17g\n", i, in.holes(i, 0), in.holes(i, 1), in.holes(i, 2));
   std::fprintf(f, "0\n");
   std::fclose(f);
+  return absl::OkStatus();
 }
 
 }  // namespace
@@ -113,19 +120,20 @@ std::string TetgenSwitches(double radius_edge_ratio, double min_dihedral_deg) {
   return buf;
 }
 
-TetgenOutput RunTetgen(const TetgenInput& in, const std::string& switches,
-                       const std::string& program) {
+absl::StatusOr<TetgenOutput> RunTetgen(const TetgenInput& in, const std::string& switches,
+                                       const std::string& program) {
   const std::string exe = FindTetgen(program);
   if (exe.empty())
-    throw std::runtime_error("RunTetgen: the tetgen program (" +
-                             (program.empty() ? std::string("tetgen") : program) +
-                             ") is not on PATH; install Debian's 'tetgen' package or set "
-                             "AuraOptions::tetgen_program");
+    return absl::NotFoundError("RunTetgen: the tetgen program (" +
+                               (program.empty() ? std::string("tetgen") : program) +
+                               ") is not on PATH; install Debian's 'tetgen' package or set "
+                               "AuraOptions::tetgen_program");
   if (static_cast<int>(in.facet_markers.size()) != in.facets.rows())
-    throw std::invalid_argument("RunTetgen: one marker per facet required");
+    return absl::InvalidArgumentError("RunTetgen: one marker per facet required");
   TempDir dir;
+  if (absl::Status s = dir.Create(); !s.ok()) return s;
   const fs::path smesh = dir.path / "in.smesh", log = dir.path / "tetgen.log";
-  WriteSmesh(in, smesh);
+  if (absl::Status s = WriteSmesh(in, smesh); !s.ok()) return s;
   const std::string run_switches = switches;
 
   posix_spawn_file_actions_t actions;
@@ -138,7 +146,7 @@ TetgenOutput RunTetgen(const TetgenInput& in, const std::string& switches,
   pid_t pid = 0;
   const int spawn_rc = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv, environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (spawn_rc != 0) throw std::runtime_error("RunTetgen: cannot start " + exe);
+  if (spawn_rc != 0) return Failed("cannot start " + exe);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
@@ -146,50 +154,49 @@ TetgenOutput RunTetgen(const TetgenInput& in, const std::string& switches,
   out.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw std::runtime_error("RunTetgen: " + exe + " " + switches + " failed (status " +
-                             std::to_string(status) + "):\n" + Tail(log));
+    return Failed(exe + " " + switches + " failed (status " + std::to_string(status) + "):\n" +
+                  Tail(log));
 
   std::ifstream node(dir.path / "in.1.node"), ele(dir.path / "in.1.ele"),
       face(dir.path / "in.1.face");
-  if (!node || !ele) throw std::runtime_error("RunTetgen: no mesh written:\n" + Tail(log));
+  if (!node || !ele) return Failed("no mesh written:\n" + Tail(log));
   std::istringstream line;
   int n = 0, dim = 0, nattr = 0, nbm = 0;
   if (!NextLine(node, &line) || !(line >> n >> dim >> nattr >> nbm) || dim != 3)
-    throw std::runtime_error("RunTetgen: bad .node header");
+    return Failed("bad .node header");
   if (n < in.points.rows())
-    throw std::runtime_error("RunTetgen: TetGen dropped input points (" + std::to_string(n) +
-                             " < " + std::to_string(in.points.rows()) + ")");
+    return Failed("TetGen dropped input points (" + std::to_string(n) + " < " +
+                  std::to_string(in.points.rows()) + ")");
   out.V.resize(n, 3);
   int first = -1;
   for (int i = 0; i < n; ++i) {
     int id = 0;
     if (!NextLine(node, &line) || !(line >> id >> out.V(i, 0) >> out.V(i, 1) >> out.V(i, 2)))
-      throw std::runtime_error("RunTetgen: truncated .node file");
+      return Failed("truncated .node file");
     if (first < 0) first = id;
-    if (id - first != i) throw std::runtime_error("RunTetgen: .node not numbered in order");
+    if (id - first != i) return Failed(".node not numbered in order");
   }
   // Input and interior points must come back first, in order and unmoved; then copy our
   // exact values over the printed ones so the skin rows are bit-identical.
   Vertices given(in.points.rows() + in.interior_points.rows(), 3);
   given << in.points, in.interior_points;
   if (n < given.rows())
-    throw std::runtime_error("RunTetgen: TetGen dropped interior points (" + std::to_string(n) +
-                             " < " + std::to_string(given.rows()) + ")");
+    return Failed("TetGen dropped interior points (" + std::to_string(n) + " < " +
+                  std::to_string(given.rows()) + ")");
   const double moved = (out.V.topRows(given.rows()) - given).cwiseAbs().maxCoeff();
   if (given.rows() > 0 && moved > 1e-9)
-    throw std::runtime_error("RunTetgen: TetGen moved input points (by " +
-                             std::to_string(moved) + " m)");
+    return Failed("TetGen moved input points (by " + std::to_string(moved) + " m)");
   out.V.topRows(given.rows()) = given;
 
   int nt = 0, corners = 0, tattr = 0;
   if (!NextLine(ele, &line) || !(line >> nt >> corners >> tattr) || corners != 4)
-    throw std::runtime_error("RunTetgen: bad .ele header (need linear tets)");
+    return Failed("bad .ele header (need linear tets)");
   out.T.resize(nt, 4);
   for (int t = 0; t < nt; ++t) {
     int id = 0;
     if (!NextLine(ele, &line) || !(line >> id >> out.T(t, 0) >> out.T(t, 1) >> out.T(t, 2) >>
                                    out.T(t, 3)))
-      throw std::runtime_error("RunTetgen: truncated .ele file");
+      return Failed("truncated .ele file");
   }
   out.T.array() -= first;
   if (face) {
@@ -201,7 +208,7 @@ TetgenOutput RunTetgen(const TetgenInput& in, const std::string& switches,
         int id = 0;
         if (!NextLine(face, &line) || !(line >> id >> out.boundary_faces(f, 0) >>
                                         out.boundary_faces(f, 1) >> out.boundary_faces(f, 2)))
-          throw std::runtime_error("RunTetgen: truncated .face file");
+          return Failed("truncated .face file");
         if (has_marker) line >> out.boundary_markers[f];
       }
       out.boundary_faces.array() -= first;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "absl/status/statusor.h"
 #include "core/common/types.h"
 
 namespace aura {
@@ -42,9 +43,10 @@ std::string FindTetgen(const std::string& program = "");
 std::string TetgenSwitches(double radius_edge_ratio, double min_dihedral_deg);
 
 // Writes `in` as a .smesh in a fresh temporary directory, runs TetGen with `switches`, parses
-// .node/.ele/.face and removes the directory. Throws std::runtime_error with TetGen's log tail
-// when the program is missing, fails, produces no mesh, or moved/dropped an input point.
-TetgenOutput RunTetgen(const TetgenInput& in, const std::string& switches,
-                       const std::string& program = "");
+// .node/.ele/.face and removes the directory. Fails with the reason (and TetGen's log tail):
+// NOT_FOUND when the program is missing, INVALID_ARGUMENT for a facet without its marker,
+// INTERNAL when it cannot run, fails, produces no mesh, or moved/dropped an input point.
+absl::StatusOr<TetgenOutput> RunTetgen(const TetgenInput& in, const std::string& switches,
+                                       const std::string& program = "");
 
 }  // namespace aura

@@ -28,11 +28,13 @@ void Report(const ProgressFn& progress, std::string_view message) {
 }
 
 // Fills weights, parts (unless given) and cylinders of a character whose aura.V is set.
-void CompleteAura(CharacterModel* m, const std::vector<uint8_t>* vertex_part,
-                  const std::vector<uint8_t>* tet_part, CharacterBuildTimes* times) {
+absl::Status CompleteAura(CharacterModel* m, const std::vector<uint8_t>* vertex_part,
+                          const std::vector<uint8_t>* tet_part, CharacterBuildTimes* times) {
   auto start = std::chrono::steady_clock::now();
-  m->aura.weights = ComputeAuraWeights(m->aura.V, m->aura.T, m->aura.num_skin_vertices,
-                                       m->body.weights);
+  absl::StatusOr<SkinWeights> weights =
+      ComputeAuraWeights(m->aura.V, m->aura.T, m->aura.num_skin_vertices, m->body.weights);
+  if (!weights.ok()) return weights.status();
+  m->aura.weights = *std::move(weights);
   times->weights_s = SecondsSince(start);
   start = std::chrono::steady_clock::now();
   // Members take the template's part split so that a (tet, barycentric) point belongs to the
@@ -43,18 +45,31 @@ void CompleteAura(CharacterModel* m, const std::vector<uint8_t>* vertex_part,
       m->body.skeleton, m->aura,
       SamplePlausiblePoses(m->body.skeleton, kCylinderPoses, kCylinderPoseSeed));
   times->parts_s = SecondsSince(start);
+  return absl::OkStatus();
+}
+
+// `status` with `context` ("template aura of X") before its message.
+absl::Status WithContext(const absl::Status& status, const std::string& context) {
+  return absl::Status(status.code(), absl::StrCat(context, ": ", status.message()));
+}
+
+// The ARAP factorisation on a template aura, shared by every member's build.
+absl::StatusOr<std::shared_ptr<const ArapFitter>> SharedFitter(const AuraMesh& aura) {
+  absl::StatusOr<ArapFitter> fitter = ArapFitter::Create(aura);
+  if (!fitter.ok()) return fitter.status();
+  return std::make_shared<const ArapFitter>(*std::move(fitter));
 }
 
 // The template character's weights, parts and cylinders, and the ARAP factorisation on its
 // aura (set in out->model).
 absl::Status CompleteTemplate(FamilyTemplate* out, CharacterBuildTimes* times) {
-  try {
-    CompleteAura(&out->model, nullptr, nullptr, times);
-    out->fitter = std::make_shared<const ArapFitter>(out->model.aura);
-  } catch (const std::exception& e) {
-    return absl::InternalError(
-        absl::StrCat("template aura of ", out->model.body.name, ": ", e.what()));
+  const std::string context = absl::StrCat("template aura of ", out->model.body.name);
+  if (absl::Status s = CompleteAura(&out->model, nullptr, nullptr, times); !s.ok()) {
+    return WithContext(s, context);
   }
+  absl::StatusOr<std::shared_ptr<const ArapFitter>> fitter = SharedFitter(out->model.aura);
+  if (!fitter.ok()) return WithContext(fitter.status(), context);
+  out->fitter = *std::move(fitter);
   return absl::OkStatus();
 }
 
@@ -73,17 +88,18 @@ absl::StatusOr<std::shared_ptr<const FamilyTemplate>> BuildFamilyTemplate(
   m.body = std::move(template_body);
   m.family = out->family;
   m.aura_offset_m = options.offset_m;
-  try {
-    // Stage messages only when the stage changes, not for every fraction reported.
-    std::string last_stage;
-    m.aura = BuildTemplateAura(m.body.skin, options, [&](std::string_view stage, double) {
-      if (stage == last_stage) return;
-      last_stage = std::string(stage);
-      Report(progress, absl::StrCat("template aura: ", std::string(stage)));
-    });
-  } catch (const std::exception& e) {
-    return absl::InternalError(absl::StrCat("template aura of ", m.body.name, ": ", e.what()));
+  // Stage messages only when the stage changes, not for every fraction reported.
+  std::string last_stage;
+  absl::StatusOr<AuraMesh> aura =
+      BuildTemplateAura(m.body.skin, options, [&](std::string_view stage, double) {
+        if (stage == last_stage) return;
+        last_stage = std::string(stage);
+        Report(progress, absl::StrCat("template aura: ", std::string(stage)));
+      });
+  if (!aura.ok()) {
+    return WithContext(aura.status(), absl::StrCat("template aura of ", m.body.name));
   }
+  m.aura = *std::move(aura);
   Report(progress, absl::StrFormat("template aura: %d vertices, %d tetrahedra",
                                    m.aura.NumVertices(), m.aura.NumTets()));
   CharacterBuildTimes times;
@@ -96,13 +112,19 @@ absl::StatusOr<std::shared_ptr<const FamilyTemplate>> BuildFamilyTemplate(
   return std::shared_ptr<const FamilyTemplate>(std::move(out));
 }
 
-std::shared_ptr<const FamilyTemplate> FamilyTemplateFromModel(const CharacterModel& template_model) {
+absl::StatusOr<std::shared_ptr<const FamilyTemplate>> FamilyTemplateFromModel(
+    const CharacterModel& template_model) {
   auto out = std::make_shared<FamilyTemplate>();
   out->family = template_model.family;
   out->model = template_model;
-  out->fitter = std::make_shared<const ArapFitter>(out->model.aura);
+  absl::StatusOr<std::shared_ptr<const ArapFitter>> fitter = SharedFitter(out->model.aura);
+  if (!fitter.ok()) {
+    return WithContext(fitter.status(),
+                       absl::StrCat("template aura of ", template_model.body.name));
+  }
+  out->fitter = *std::move(fitter);
   out->build_seconds = template_model.build_seconds;
-  return out;
+  return std::shared_ptr<const FamilyTemplate>(std::move(out));
 }
 
 absl::StatusOr<std::shared_ptr<const FamilyTemplate>> WithoutTemplateTets(
@@ -153,7 +175,7 @@ absl::StatusOr<CharacterModel> BuildCharacterModel(const FamilyTemplate& family,
   ArapOptions arap;
   arap.min_tet_volume_m3 = family.min_tet_volume_m3;
   ArapReport report;
-  std::string err;
+  absl::Status fitted;
   if (kept_fit && kept_fit->V.size() > 0) {
     const Vertices& kept = kept_fit->V;
     if (kept.rows() != tmpl.aura.NumVertices() || kept.cols() != 3 ||
@@ -165,25 +187,24 @@ absl::StatusOr<CharacterModel> BuildCharacterModel(const FamilyTemplate& family,
     m.aura.V = kept;
     kept_seconds = kept_fit->seconds;
     if (MinSignedVolume(kept, m.aura.T) <= family.min_tet_volume_m3) {
-      err = family.fitter->Repair(arap, &m.aura.V, &report);
+      fitted = family.fitter->Repair(arap, &m.aura.V, &report);
     }
   } else {
-    err = family.fitter->Fit(m.body.skin.V, arap, &m.aura.V, &report);
+    fitted = family.fitter->Fit(m.body.skin.V, arap, &m.aura.V, &report);
   }
-  if (!err.empty()) {
+  if (!fitted.ok()) {
     if (fit) {
       fit->V = std::move(m.aura.V);
       fit->bad_tets = std::move(report.bad_tets);
       fit->seconds = kept_seconds + SecondsSince(fit_start);
     }
-    return absl::InternalError(absl::StrCat(m.body.name, ": aura fit failed: ", err));
+    return absl::InternalError(absl::StrCat(m.body.name, ": aura fit failed: ", fitted.message()));
   }
   times.aura_fit_s = kept_seconds + SecondsSince(fit_start);
   if (fit) fit->V = m.aura.V, fit->seconds = times.aura_fit_s;
-  try {
-    CompleteAura(&m, &tmpl.aura.vertex_part, &tmpl.aura.tet_part, &times);
-  } catch (const std::exception& e) {
-    return absl::InternalError(absl::StrCat(m.body.name, ": ", e.what()));
+  if (absl::Status s = CompleteAura(&m, &tmpl.aura.vertex_part, &tmpl.aura.tet_part, &times);
+      !s.ok()) {
+    return WithContext(s, m.body.name);
   }
   times.total_s = kept_seconds + SecondsSince(start);
   m.build_seconds = times.total_s;

@@ -42,7 +42,9 @@ absl::StatusOr<std::shared_ptr<const FamilyTemplate>> BuildFamilyTemplate(
 
 // The family of an already built template character (e.g. loaded from its asset file): only
 // the ARAP factorisation is redone, so new members can be built without rebuilding the aura.
-std::shared_ptr<const FamilyTemplate> FamilyTemplateFromModel(const CharacterModel& template_model);
+// Fails (with the template's name) when the aura cannot be factorised.
+absl::StatusOr<std::shared_ptr<const FamilyTemplate>> FamilyTemplateFromModel(
+    const CharacterModel& template_model);
 
 // A member's aura fit, as the family build carries it from one pruning round to the next
 // (family_fit.h).

@@ -26,21 +26,21 @@ std::string CompareTopology(const TriMesh& reference, const TriMesh& member) {
   return s.str();
 }
 
-Result<FamilyImport> ImportGltfFamily(const std::vector<std::string>& paths,
-                                      const ImportOptions& options) {
+absl::StatusOr<FamilyImport> ImportGltfFamily(const std::vector<std::string>& paths,
+                                              const ImportOptions& options) {
   if (paths.empty()) {
-    return ImportError{ImportErrorCode::kInvalidFile, "", "a family needs at least one file"};
+    return ImportError(ImportFailure::kInvalidFile, "", "a family needs at least one file");
   }
   FamilyImport family;
   for (const std::string& path : paths) {
     ImportResult r = ImportGltfCharacter(path, options);
-    if (!r) return r.error();
+    if (!r.ok()) return r.status();
     if (!family.bodies.empty()) {
       const std::string diff = CompareTopology(family.bodies[0].skin, r->body.skin);
       if (!diff.empty()) {
-        return ImportError{ImportErrorCode::kTopologyMismatch, path,
+        return ImportError(ImportFailure::kTopologyMismatch, path,
                            "skin topology differs from the family template " + paths[0] + ": " +
-                               diff + "; all members must be exported from one base mesh"};
+                               diff + "; all members must be exported from one base mesh");
       }
     }
     family.bodies.push_back(std::move(r->body));

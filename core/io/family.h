@@ -21,8 +21,8 @@ struct FamilyImport {
 // triangle list (same rows, same order). Fails on the first file that does not import or does
 // not match, with kTopologyMismatch naming the file and what differs (vertex count, triangle
 // count, or the first differing triangle). An empty `paths` is an error.
-Result<FamilyImport> ImportGltfFamily(const std::vector<std::string>& paths,
-                                      const ImportOptions& options = {});
+absl::StatusOr<FamilyImport> ImportGltfFamily(const std::vector<std::string>& paths,
+                                              const ImportOptions& options = {});
 
 // "" if `member` has `reference`'s topology, else what differs (for the error message).
 std::string CompareTopology(const TriMesh& reference, const TriMesh& member);

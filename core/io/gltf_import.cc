@@ -13,22 +13,25 @@
 namespace aura {
 namespace {
 
-Result<JointMapping> ChooseMapping(const GltfSkinnedMesh& src, const ImportOptions& options,
-                                   const std::string& path) {
-  Result<JointMapping> mapping = ImportError{};
+absl::StatusOr<JointMapping> ChooseMapping(const GltfSkinnedMesh& src, const ImportOptions& options,
+                                           const std::string& path) {
+  absl::StatusOr<JointMapping> mapping;
   if (options.joint_map != nullptr) {
     mapping = ResolveJointMap(*options.joint_map, src.joint_names);
   } else if (!options.joint_map_file.empty()) {
-    Result<JointMapTable> table = LoadJointMapFile(options.joint_map_file);
-    if (!table) return table.error();
-    mapping = ResolveJointMap(table.value(), src.joint_names);
+    absl::StatusOr<JointMap> map = ReadJointMapFile(options.joint_map_file);
+    if (!map.ok()) {  // the message names the map file
+      return ImportError(
+          absl::IsNotFound(map.status()) ? ImportFailure::kNotFound : ImportFailure::kInvalidFile,
+          "", std::string(map.status().message()));
+    }
+    mapping = ResolveJointMap(*map, src.joint_names);
   } else {
     mapping = DetectJointMap(src.joint_names);
   }
-  if (!mapping) {
-    ImportError e = mapping.error();
-    e.file = path;
-    return e;
+  if (!mapping.ok()) {
+    return ImportError(ImportFailureOf(mapping.status()).value_or(ImportFailure::kUnmappedRig),
+                       path, std::string(mapping.status().message()));
   }
   return mapping;
 }
@@ -68,13 +71,15 @@ void Canonicalise(Body* body, ImportReport* report) {
   }
 }
 
-ImportResult Import(const std::string& path, const ImportOptions& options) {
-  Result<GltfSkinnedMesh> read = ReadGltfSkinnedMesh(path, options.mesh_node);
-  if (!read) return read.error();
-  GltfSkinnedMesh& src = read.value();
-  Result<JointMapping> mapping_or = ChooseMapping(src, options, path);
-  if (!mapping_or) return mapping_or.error();
-  const JointMapping& mapping = mapping_or.value();
+}  // namespace
+
+ImportResult ImportGltfCharacter(const std::string& path, const ImportOptions& options) {
+  absl::StatusOr<GltfSkinnedMesh> read = ReadGltfSkinnedMesh(path, options.mesh_node);
+  if (!read.ok()) return read.status();
+  GltfSkinnedMesh& src = *read;
+  absl::StatusOr<JointMapping> mapping_or = ChooseMapping(src, options, path);
+  if (!mapping_or.ok()) return mapping_or.status();
+  const JointMapping& mapping = *mapping_or;
 
   ImportedCharacter out;
   ImportReport& report = out.report;
@@ -136,7 +141,7 @@ ImportResult Import(const std::string& path, const ImportOptions& options) {
                              report.holes.skipped_loop_sizes.end())
         << "; raise max_hole_vertices or close them in the source)";
     }
-    return ImportError{ImportErrorCode::kNotClosed, path, s.str()};
+    return ImportError(ImportFailure::kNotClosed, path, s.str());
   }
   if (topo.components != 1) {
     report.warnings.push_back("skin has " + std::to_string(topo.components) + " components");
@@ -161,19 +166,6 @@ ImportResult Import(const std::string& path, const ImportOptions& options) {
                               " m is implausible for a person: check the file's units");
   }
   return out;
-}
-
-}  // namespace
-
-ImportResult ImportGltfCharacter(const std::string& path, const ImportOptions& options) {
-  try {
-    return Import(path, options);
-  } catch (const std::exception& e) {
-    return ImportError{ImportErrorCode::kInvalidFile, path,
-                       std::string("import failed: ") + e.what()};
-  } catch (...) {
-    return ImportError{ImportErrorCode::kInvalidFile, path, "import failed: unknown error"};
-  }
 }
 
 std::string ImportReport::Summary() const {

@@ -17,7 +17,7 @@
 //
 // Weights: every source joint folds into its nearest mapped ancestor (weight_folding.h), then
 // the four largest are kept (SparsifyWeights). Joint rest positions: the bone heads of the
-// mapped source joints (joint_map.h).
+// mapped source joints (skin_joint_mapping.h).
 //
 // Mass: enclosed volume times `density_kg_m3`; height: skin's max y - min y.
 #pragma once
@@ -26,17 +26,18 @@
 #include <utility>
 #include <vector>
 
+#include "absl/status/statusor.h"
 #include "core/body/body.h"
-#include "core/io/import_error.h"
-#include "core/io/joint_map.h"
+#include "core/io/import_status.h"
 #include "core/io/mesh_repair.h"
+#include "core/io/skin_joint_mapping.h"
 
 namespace aura {
 
 struct ImportOptions {
-  // Joint table: `joint_map` if set, else the map file `joint_map_file` if not empty, else
-  // the built-in table (MakeHuman, Mixamo) that covers the rig's names.
-  const JointMapTable* joint_map = nullptr;
+  // Joint map: `joint_map` if set, else the map file `joint_map_file` if not empty, else
+  // the built-in skinned-mesh map (MakeHuman, Mixamo) that covers the rig's names.
+  const JointMap* joint_map = nullptr;
   std::string joint_map_file;
   std::string mesh_node;        // skinned mesh node to import; "" = the one with most vertices
   int max_hole_vertices = 100;  // boundary loops up to this many vertices are closed
@@ -69,9 +70,9 @@ struct ImportedCharacter {
   Body body;
   ImportReport report;
 };
-using ImportResult = Result<ImportedCharacter>;
+using ImportResult = absl::StatusOr<ImportedCharacter>;
 
-// Never throws; errors name the file and what to do (codes in import_error.h).
+// Never throws; errors name the file and what to do (import_status.h).
 ImportResult ImportGltfCharacter(const std::string& path, const ImportOptions& options = {});
 
 }  // namespace aura

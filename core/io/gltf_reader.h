@@ -16,8 +16,9 @@
 #include <string>
 #include <vector>
 
+#include "absl/status/statusor.h"
 #include "core/common/types.h"
-#include "core/io/import_error.h"
+#include "core/io/import_status.h"
 
 namespace aura {
 
@@ -37,8 +38,9 @@ struct GltfSkinnedMesh {
 };
 
 // mesh_node: name of the skinned mesh node to read; "" picks the one with most vertices.
-// Errors: kNotFound (unreadable), kInvalidFile (not glTF, out-of-range accessors),
-// kNoSkin (no skinned triangle mesh, or no JOINTS_0/WEIGHTS_0).
-Result<GltfSkinnedMesh> ReadGltfSkinnedMesh(const std::string& path, const std::string& mesh_node);
+// Errors (import_status.h): kNotFound (unreadable), kInvalidFile (not glTF, out-of-range
+// accessors), kNoSkin (no skinned triangle mesh, or no JOINTS_0/WEIGHTS_0).
+absl::StatusOr<GltfSkinnedMesh> ReadGltfSkinnedMesh(const std::string& path,
+                                                    const std::string& mesh_node);
 
 }  // namespace aura

@@ -1,5 +1,5 @@
 aura_library(aura_motion
-  SOURCES bvh.cc bvh_write.cc bvh_pose.cc source_skeleton.cc bone_direction_retarget.cc
-          source_actor_skeleton.cc capture_layouts.cc position_skeleton.cc joint_position_fit.cc position_clip.cc
+  SOURCES bvh.cc bvh_write.cc bvh_pose.cc bvh_joint_mapping.cc bone_direction_retarget.cc
+          skeleton_from_bvh.cc capture_layouts.cc skeleton_from_positions.cc joint_position_fit.cc position_clip.cc
           canonical_clip.cc
   DEPS aura_skeleton absl::status absl::statusor absl::strings)

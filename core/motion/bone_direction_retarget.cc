@@ -30,7 +30,7 @@ constexpr double kMinBone = 1e-9;  // relative to the skeleton's size
 
 }  // namespace
 
-absl::StatusOr<double> SourceScale(const BvhClip& clip, const SourceSkeleton& source,
+absl::StatusOr<double> SourceScale(const BvhClip& clip, const BvhJointMapping& source,
                                    const RetargetOptions& options) {
   if (options.source_scale > 0) return options.source_scale;
   if (options.source_height_m > 0) {
@@ -43,7 +43,7 @@ absl::StatusOr<double> SourceScale(const BvhClip& clip, const SourceSkeleton& so
 }
 
 absl::StatusOr<BoneDirectionRetargeter> BoneDirectionRetargeter::Create(
-    const BvhClip& clip, const SourceSkeleton& source, const Skeleton& target,
+    const BvhClip& clip, const BvhJointMapping& source, const Skeleton& target,
     const RetargetOptions& options) {
   absl::StatusOr<double> scale = SourceScale(clip, source, options);
   if (!scale.ok()) return scale.status();
@@ -136,7 +136,7 @@ void BoneDirectionRetargeter::Retarget(const BvhLocalPose& local, BvhWorldPose* 
   out->root_position.y() += root_lift_m_;
 }
 
-absl::StatusOr<RetargetedMotion> RetargetClip(const BvhClip& clip, const SourceSkeleton& source,
+absl::StatusOr<RetargetedMotion> RetargetClip(const BvhClip& clip, const BvhJointMapping& source,
                                               const Skeleton& target,
                                               const RetargetOptions& options) {
   absl::StatusOr<BoneDirectionRetargeter> retargeter =

@@ -20,7 +20,7 @@
 // L_j = W_parent^T W_j. Mapped joints with nothing to aim at (head, CMU toes' end) take
 // W_j = Q_j A_p, A_p the nearest aimed ancestor's alignment, so they keep their rest relation to
 // the parent bone. Unmapped canonical joints take the identity local rotation (see
-// source_skeleton.h).
+// bvh_joint_mapping.h).
 //
 // Root position: scale * (world position of the source pelvis joint), metres, optionally raised
 // by the rest pelvis-height difference (paper sec. 6, "Root position").
@@ -33,8 +33,8 @@
 
 #include "absl/status/statusor.h"
 #include "core/motion/bvh.h"
+#include "core/motion/bvh_joint_mapping.h"
 #include "core/motion/bvh_pose.h"
-#include "core/motion/source_skeleton.h"
 #include "core/skeleton/skeleton.h"
 
 namespace aura {
@@ -50,14 +50,14 @@ struct RetargetOptions {
 };
 
 // Metres per file unit from the options; INVALID_ARGUMENT if neither is positive.
-absl::StatusOr<double> SourceScale(const BvhClip& clip, const SourceSkeleton& source,
+absl::StatusOr<double> SourceScale(const BvhClip& clip, const BvhJointMapping& source,
                                    const RetargetOptions& options);
 
 // The model: built once per (clip skeleton, map, target), then used for every frame.
 class BoneDirectionRetargeter {
  public:
   static absl::StatusOr<BoneDirectionRetargeter> Create(const BvhClip& clip,
-                                                        const SourceSkeleton& source,
+                                                        const BvhJointMapping& source,
                                                         const Skeleton& target,
                                                         const RetargetOptions& options);
 
@@ -90,7 +90,7 @@ struct RetargetedMotion {
 };
 
 // Every frame of `clip`.
-absl::StatusOr<RetargetedMotion> RetargetClip(const BvhClip& clip, const SourceSkeleton& source,
+absl::StatusOr<RetargetedMotion> RetargetClip(const BvhClip& clip, const BvhJointMapping& source,
                                               const Skeleton& target,
                                               const RetargetOptions& options);
 

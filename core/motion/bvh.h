@@ -1,8 +1,8 @@
 // BVH (Biovision hierarchy) motion files: reading, validating and writing.
 //
 // A clip keeps what the file says, in the file's units (often centimetres, inches or an
-// arbitrary unit; see source_skeleton.h for the scale to metres) and in degrees. Converting to
-// rotations is bvh_pose.h's job, mapping onto the canonical skeleton source_skeleton.h's.
+// arbitrary unit; see bvh_joint_mapping.h for the scale to metres) and in degrees. Converting to
+// rotations is bvh_pose.h's job, mapping onto the canonical skeleton bvh_joint_mapping.h's.
 //
 // The reader accepts what real exporters write: CRLF or LF, tabs or spaces, trailing blanks,
 // any channel order per joint, 3 or 6 channels on any joint (positions on non-root joints),

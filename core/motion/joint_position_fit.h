@@ -25,7 +25,7 @@
 
 #include "absl/status/statusor.h"
 #include "core/motion/capture_layouts.h"
-#include "core/motion/position_skeleton.h"
+#include "core/motion/skeleton_from_positions.h"
 #include "core/skeleton/skeleton.h"
 
 namespace aura {

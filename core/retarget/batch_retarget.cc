@@ -13,12 +13,12 @@
 #include "core/metrics/retarget_report.h"
 #include "core/metrics/skin_meter.h"
 #include "core/motion/bone_direction_retarget.h"
+#include "core/motion/bvh_joint_mapping.h"
 #include "core/motion/canonical_clip.h"
 #include "core/motion/joint_position_fit.h"
 #include "core/motion/position_clip.h"
-#include "core/motion/position_skeleton.h"
-#include "core/motion/source_actor_skeleton.h"
-#include "core/motion/source_skeleton.h"
+#include "core/motion/skeleton_from_bvh.h"
+#include "core/motion/skeleton_from_positions.h"
 #include "core/retarget/retarget_session.h"
 
 namespace aura {
@@ -34,7 +34,7 @@ constexpr int kSkeletonFrames = 60;
 struct SourceInput {
   std::string path;
   BvhClip clip;
-  SourceSkeleton map;
+  BvhJointMapping map;
   std::optional<PositionClip> positions;
 
   bool is_positions() const { return positions.has_value(); }
@@ -59,7 +59,7 @@ absl::StatusOr<SourceInput> ReadSource(const std::string& path) {
   }
   absl::StatusOr<BvhClip> clip = ReadBvhFile(path);
   if (!clip.ok()) return clip.status();
-  absl::StatusOr<SourceSkeleton> map = AutoMapSourceSkeleton(*clip);
+  absl::StatusOr<BvhJointMapping> map = AutoMapBvhJoints(*clip);
   if (!map.ok()) {
     return absl::Status(map.status().code(), absl::StrCat(path, ": ", map.status().message()));
   }
@@ -81,7 +81,7 @@ absl::StatusOr<Skeleton> ActorSkeleton(const SourceInput& source, double scale,
     return s;
   }
   absl::StatusOr<Skeleton> actor =
-      EstimateSourceActorSkeleton(source.clip, source.map, scale, family_skeleton);
+      EstimateSkeletonFromBvh(source.clip, source.map, scale, family_skeleton);
   if (!actor.ok()) return actor.status();
   // A body posed like the capture's rest (a T-pose, say) would be too far from the template
   // for its aura to follow.
@@ -237,7 +237,10 @@ absl::StatusOr<BatchResult> RunBatchRetarget(const BatchRequest& request,
     if (!family) {
       say("fitting source bodies to the actors' skeletons (family " + (*family_template)->family + ")");
       body_model.emplace(BodyModel::Build());
-      family = FamilyTemplateFromModel(**family_template);
+      absl::StatusOr<std::shared_ptr<const FamilyTemplate>> f =
+          FamilyTemplateFromModel(**family_template);
+      if (!f.ok()) return f.status();
+      family = *std::move(f);
     }
     absl::StatusOr<Skeleton> actor = ActorSkeleton(sources[i], *scale, family_skeleton);
     if (!actor.ok()) return actor.status();

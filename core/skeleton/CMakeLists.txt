@@ -1,1 +1,2 @@
-aura_library(aura_skeleton SOURCES joints.cc skeleton.cc DEPS Eigen3::Eigen)
+aura_library(aura_skeleton SOURCES joints.cc skeleton.cc joint_map.cc
+  DEPS Eigen3::Eigen absl::status absl::statusor)

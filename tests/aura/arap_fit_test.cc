@@ -31,9 +31,9 @@ class ArapFitTest : public ::testing::Test {
 AuraMesh* ArapFitTest::shell_ = nullptr;
 
 TEST_F(ArapFitTest, UnchangedSkinLeavesTheAuraUnchanged) {
-  const ArapFitter fitter(*shell_);
+  const ArapFitter fitter = ArapFitter::Create(*shell_).value();
   Vertices out;
-  ASSERT_EQ(fitter.Fit(shell_->V.topRows(shell_->num_skin_vertices), {}, &out), "");
+  ASSERT_TRUE(fitter.Fit(shell_->V.topRows(shell_->num_skin_vertices), {}, &out).ok());
   EXPECT_LT((out - shell_->V).cwiseAbs().maxCoeff(), 1e-9);
 }
 
@@ -47,22 +47,23 @@ TEST_F(ArapFitTest, RigidlyMovedSkinMovesTheWholeAuraRigidly) {
   opt.max_iterations = 300;
   Vertices out;
   ArapReport rep;
-  ASSERT_EQ(ArapFitter(*shell_).Fit(rigid.topRows(shell_->num_skin_vertices), opt, &out, &rep),
-            "");
+  ASSERT_TRUE(ArapFitter::Create(*shell_)
+                  ->Fit(rigid.topRows(shell_->num_skin_vertices), opt, &out, &rep)
+                  .ok());
   EXPECT_TRUE(out.topRows(shell_->num_skin_vertices) == rigid.topRows(shell_->num_skin_vertices));
   // Known answer: the rigid motion itself has zero ARAP energy.
   EXPECT_LT((out - rigid).rowwise().norm().maxCoeff(), 1e-4) << rep.iterations << " iterations";
 }
 
 TEST_F(ArapFitTest, ScaledAndStretchedSkinsGiveNoInvertedTets) {
-  const ArapFitter fitter(*shell_);
+  const ArapFitter fitter = ArapFitter::Create(*shell_).value();
   const int ns = shell_->num_skin_vertices;
   for (const Eigen::Vector3d& scale : {Eigen::Vector3d(1.3, 1.3, 1.3), Eigen::Vector3d(0.75, 0.75, 0.75),
                                        Eigen::Vector3d(1.4, 0.8, 1.0)}) {
     const Vertices skin = shell_->V.topRows(ns) * scale.asDiagonal();
     Vertices out;
     ArapReport rep;
-    ASSERT_EQ(fitter.Fit(skin, {}, &out, &rep), "") << scale.transpose();
+    ASSERT_TRUE(fitter.Fit(skin, {}, &out, &rep).ok()) << scale.transpose();
     EXPECT_GT(rep.min_signed_volume_m3, 1e-10);
     EXPECT_GT(MinSignedVolume(out, shell_->T), 1e-10);
     EXPECT_TRUE(out.topRows(ns) == skin);
@@ -80,8 +81,12 @@ TEST_F(ArapFitTest, ScaledAndStretchedSkinsGiveNoInvertedTets) {
 
 TEST_F(ArapFitTest, WrongSkinSizeIsAnError) {
   Vertices out;
-  EXPECT_NE(ArapFitter(*shell_).Fit(Vertices::Zero(3, 3), {}, &out), "");
-  EXPECT_THROW(FitAuraToSkin(*shell_, Vertices::Zero(3, 3)), std::runtime_error);
+  const absl::Status wrong = ArapFitter::Create(*shell_)->Fit(Vertices::Zero(3, 3), {}, &out);
+  EXPECT_TRUE(absl::IsInvalidArgument(wrong)) << wrong;
+  EXPECT_EQ(FitAuraToSkin(*shell_, Vertices::Zero(3, 3)).status(), wrong);
+  AuraMesh no_free = *shell_;
+  no_free.num_skin_vertices = static_cast<int>(no_free.V.rows());
+  EXPECT_TRUE(absl::IsInvalidArgument(ArapFitter::Create(no_free).status()));
 }
 
 TEST_F(ArapFitTest, CollapsedSkinIsReportedNotReturned) {
@@ -93,8 +98,9 @@ TEST_F(ArapFitTest, CollapsedSkinIsReportedNotReturned) {
   opt.max_iterations = 10;
   Vertices out;
   ArapReport report;
-  const std::string err = ArapFitter(*shell_).Fit(flat, opt, &out, &report);
-  EXPECT_NE(err.find("volume bound"), std::string::npos) << err;
+  const absl::Status err = ArapFitter::Create(*shell_)->Fit(flat, opt, &out, &report);
+  EXPECT_TRUE(absl::IsFailedPrecondition(err)) << err;
+  EXPECT_NE(err.message().find("volume bound"), std::string::npos) << err;
   // Folds everywhere: too large a region for the global untangling, which is skipped.
   EXPECT_EQ(report.globally_untangled_vertices, 0);
   // The report names exactly the tets the fit could not keep: at or below the bound.
@@ -111,14 +117,14 @@ TEST_F(ArapFitTest, CollapsedSkinIsReportedNotReturned) {
 }
 
 TEST_F(ArapFitTest, RepairOpensAFoldWithoutRefittingTheRest) {
-  const ArapFitter fitter(*shell_);
+  const ArapFitter fitter = ArapFitter::Create(*shell_).value();
   const int ns = shell_->num_skin_vertices;
   Vertices fitted;
-  ASSERT_EQ(fitter.Fit(1.1 * shell_->V.topRows(ns), {}, &fitted), "");
+  ASSERT_TRUE(fitter.Fit(1.1 * shell_->V.topRows(ns), {}, &fitted).ok());
   // A valid fit comes back as it is.
   Vertices same = fitted;
   ArapReport report;
-  ASSERT_EQ(fitter.Repair({}, &same, &report), "");
+  ASSERT_TRUE(fitter.Repair({}, &same, &report).ok());
   EXPECT_EQ(same, fitted);
   EXPECT_EQ(report.iterations, 0);
   // One free vertex pushed through the skin folds its tets; Repair opens them by moving free
@@ -128,7 +134,7 @@ TEST_F(ArapFitTest, RepairOpensAFoldWithoutRefittingTheRest) {
   folded.row(v) *= 0.2 / folded.row(v).norm() * 0.9;  // inside the skin sphere
   ASSERT_LE(MinSignedVolume(folded, shell_->T), 0);
   Vertices repaired = folded;
-  ASSERT_EQ(fitter.Repair({}, &repaired, &report), "");
+  ASSERT_TRUE(fitter.Repair({}, &repaired, &report).ok());
   EXPECT_EQ(report.iterations, 0);  // no ARAP iteration ran
   EXPECT_GT(MinSignedVolume(repaired, shell_->T), ArapOptions{}.min_tet_volume_m3);
   EXPECT_TRUE(repaired.topRows(ns) == folded.topRows(ns));
@@ -142,7 +148,7 @@ TEST_F(ArapFitTest, RepairOpensAFoldWithoutRefittingTheRest) {
   EXPECT_LT(moved, (repaired.rows() - ns) / 4);
   // Wrong shape: an error, not a crash.
   Vertices short_by_one = fitted.topRows(fitted.rows() - 1);
-  EXPECT_NE(fitter.Repair({}, &short_by_one), "");
+  EXPECT_FALSE(fitter.Repair({}, &short_by_one).ok());
 }
 
 }  // namespace

@@ -168,10 +168,10 @@ TEST_F(AuraPruneTest, AFoldedSkinFaceTetKeepsItsFaceAndGivesUpTheTetsAroundItsAp
 
 TEST_F(AuraPruneTest, APrunedShellStillFitsAScaledSkin) {
   const AuraMesh pruned = WithoutTets(*shell_, TetsNear(Eigen::Vector3d(0.2, 0, 0), 0.05));
-  const ArapFitter fitter(pruned);
+  const ArapFitter fitter = ArapFitter::Create(pruned).value();
   Vertices out;
   ArapReport report;
-  ASSERT_EQ(fitter.Fit(1.2 * pruned.V.topRows(pruned.num_skin_vertices), {}, &out, &report), "");
+  ASSERT_TRUE(fitter.Fit(1.2 * pruned.V.topRows(pruned.num_skin_vertices), {}, &out, &report).ok());
   EXPECT_TRUE(report.bad_tets.empty());
   EXPECT_GT(MinSignedVolume(out, pruned.T), 0);
 }

@@ -31,7 +31,7 @@ class TwoBoneCapsule : public ::testing::Test {
       if (skin_weights_->weights(v, 1) == 0) skin_weights_->joints(v, 1) = 0;
     }
     weights_ = new SkinWeights(
-        ComputeAuraWeights(aura_->V, aura_->T, ns, *skin_weights_, &report_));
+        ComputeAuraWeights(aura_->V, aura_->T, ns, *skin_weights_, &report_).value());
   }
   static void TearDownTestSuite() {
     delete aura_;

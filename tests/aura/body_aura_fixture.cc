@@ -21,14 +21,17 @@ BodyAuraFixture* Build() {
   std::printf("body model: %.2fs\n", Seconds(t));
   const Body& body = f->model->Template();
   t = std::chrono::steady_clock::now();
-  try {
-    f->aura = BuildTemplateAura(body.skin, AuraOptions{}, {}, &f->report);
-  } catch (const std::exception& e) {
-    f->error = e.what();
-    std::printf("template aura failed: %s\n", e.what());
+  absl::StatusOr<AuraMesh> aura = BuildTemplateAura(body.skin, AuraOptions{}, {}, &f->report);
+  absl::Status skinned = aura.status();
+  if (aura.ok()) {
+    f->aura = *std::move(aura);
+    skinned = AttachAuraSkinning(body.weights, &f->aura, &f->weights_report);
+  }
+  if (!skinned.ok()) {
+    f->error = std::string(skinned.message());
+    std::printf("template aura failed: %s\n", f->error.c_str());
     return f;
   }
-  AttachAuraSkinning(body.weights, &f->aura, &f->weights_report);
   f->build_seconds = Seconds(t);
   const AuraBuildReport& r = f->report;
   std::printf(
@@ -43,16 +46,22 @@ BodyAuraFixture* Build() {
       r.quality.min_dihedral_deg, r.quality.max_radius_edge_ratio, r.seconds_grid,
       r.seconds_iso, r.seconds_remesh, r.seconds_tetgen, r.seconds_total,
       f->weights_report.seconds, f->build_seconds);
-  f->fitter = std::make_unique<ArapFitter>(f->aura);
+  absl::StatusOr<ArapFitter> fitter = ArapFitter::Create(f->aura);
+  if (!fitter.ok()) {
+    f->error = std::string(fitter.status().message());
+    std::printf("template aura cannot be fitted: %s\n", f->error.c_str());
+    return f;
+  }
+  f->fitter = std::make_unique<ArapFitter>(*std::move(fitter));
   for (const BodyShape& shape : BuiltInCast()) {
     FittedMember m;
     m.shape = shape;
     m.body = f->model->MakeBody(shape);
     m.aura = f->aura;
-    m.error = f->fitter->Fit(m.body.skin.V, {}, &m.aura.V, &m.fit);
+    m.error = std::string(f->fitter->Fit(m.body.skin.V, {}, &m.aura.V, &m.fit).message());
     if (m.error.empty())
-      m.aura.weights = ComputeAuraWeights(m.aura.V, m.aura.T, m.aura.num_skin_vertices,
-                                        m.body.weights);
+      m.aura.weights =
+          ComputeAuraWeights(m.aura.V, m.aura.T, m.aura.num_skin_vertices, m.body.weights).value();
     const TetMeshQuality q = MeasureTetMesh(m.aura.V, m.aura.T);
     m.min_dihedral_deg = q.min_dihedral_deg;
     std::printf("%-14s fit %.3fs, %3d iterations, %d repair rounds, %d untangled, min vol %.3g m^3, min "

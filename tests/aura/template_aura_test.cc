@@ -18,7 +18,7 @@ class SphereTemplate : public ::testing::Test {
   static void SetUpTestSuite() {
     skin_ = new TriMesh(testing::Icosphere(0.25, 4));
     const auto start = std::chrono::steady_clock::now();
-    aura_ = new AuraMesh(BuildTemplateAura(*skin_, options_, {}, &report_));
+    aura_ = new AuraMesh(BuildTemplateAura(*skin_, options_, {}, &report_).value());
     seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("sphere template: %d skin + %d outer + %d Steiner vertices, %d tets, min vol "
                 "%.3g m^3, min dihedral %.2f deg, max radius-edge %.2f; grid %.2fs iso %.2fs "
@@ -77,21 +77,19 @@ TEST_F(SphereTemplate, Size) {
 TEST(BuildTemplateAura, RejectsAnOpenSkinAndBadOptions) {
   TriMesh open = testing::Icosphere(0.2, 2);
   open.F.conservativeResize(open.F.rows() - 1, 3);
-  EXPECT_THROW(BuildTemplateAura(open, AuraOptions{}), std::invalid_argument);
+  EXPECT_TRUE(absl::IsInvalidArgument(BuildTemplateAura(open, AuraOptions{}).status()));
   AuraOptions bad;
   bad.grid_spacing_m = 0.1;
-  EXPECT_THROW(BuildTemplateAura(testing::Icosphere(0.2, 2), bad), std::invalid_argument);
+  EXPECT_TRUE(absl::IsInvalidArgument(BuildTemplateAura(testing::Icosphere(0.2, 2), bad).status()));
 }
 
 TEST(BuildTemplateAura, MissingTetgenIsAClearError) {
   AuraOptions opt;
   opt.tetgen_program = "/nonexistent/tetgen";
-  try {
-    BuildTemplateAura(testing::Icosphere(0.2, 2), opt);
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("tetgen"), std::string::npos) << e.what();
-  }
+  const absl::StatusOr<AuraMesh> aura = BuildTemplateAura(testing::Icosphere(0.2, 2), opt);
+  ASSERT_FALSE(aura.ok());
+  EXPECT_TRUE(absl::IsNotFound(aura.status())) << aura.status();
+  EXPECT_NE(aura.status().message().find("tetgen"), std::string::npos) << aura.status();
 }
 
 }  // namespace

@@ -116,7 +116,7 @@ AuraMesh ShellMesh(const TriMesh& inner, const TriMesh& outer, const Eigen::Vect
   in.facet_markers.assign(inner.F.rows(), 1);
   in.facet_markers.resize(in.facets.rows(), 2);
   in.holes = inside.transpose();
-  const TetgenOutput out = RunTetgen(in, TetgenSwitches(radius_edge, 12));
+  const TetgenOutput out = RunTetgen(in, TetgenSwitches(radius_edge, 12)).value();
   AuraMesh aura;
   aura.V = out.V;
   aura.T = out.T;

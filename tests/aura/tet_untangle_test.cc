@@ -100,7 +100,7 @@ double MinVolumeRatio(const Vertices& x, const Grid& g, const TetGradients& rest
 
 TEST(UntangleRegion, OpensFoldsAndLeavesPinnedVerticesAlone) {
   const Grid g = CubeGrid(4);
-  const TetGradients rest = ComputeTetGradients(g.V, g.T);
+  const TetGradients rest = ComputeTetGradients(g.V, g.T).value();
   std::vector<std::vector<int>> vertex_tets(g.V.rows());
   for (int t = 0; t < g.T.rows(); ++t)
     for (int k = 0; k < 4; ++k) vertex_tets[g.T(t, k)].push_back(t);

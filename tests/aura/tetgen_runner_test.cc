@@ -2,8 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <stdexcept>
-
 #include "tests/aura/test_shapes.h"
 
 namespace aura {
@@ -17,12 +15,10 @@ TEST(FindTetgen, FindsTheProgramOnPathAndRejectsUnknownNames) {
 
 TEST(RunTetgen, MissingProgramGivesAnActionableError) {
   TetgenInput in;
-  try {
-    RunTetgen(in, "-pQ", "no_such_tetgen_program_xyz");
-    FAIL() << "expected an exception";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("not on PATH"), std::string::npos) << e.what();
-  }
+  const absl::StatusOr<TetgenOutput> out = RunTetgen(in, "-pQ", "no_such_tetgen_program_xyz");
+  ASSERT_FALSE(out.ok());
+  EXPECT_TRUE(absl::IsNotFound(out.status())) << out.status();
+  EXPECT_NE(out.status().message().find("not on PATH"), std::string::npos) << out.status();
 }
 
 TEST(RunTetgen, FailingRunReportsTetgensLog) {
@@ -33,7 +29,9 @@ TEST(RunTetgen, FailingRunReportsTetgensLog) {
   in.facets.resize(1, 3);
   in.facets << 0, 1, 2;
   in.facet_markers = {1};
-  EXPECT_THROW(RunTetgen(in, "-pQ -k!nonsense"), std::runtime_error);
+  const absl::StatusOr<TetgenOutput> out = RunTetgen(in, "-pQ -k!nonsense");
+  ASSERT_FALSE(out.ok());
+  EXPECT_TRUE(absl::IsInternal(out.status())) << out.status();
 }
 
 TEST(RunTetgen, ShellBetweenTwoSpheresKeepsBothSurfaces) {

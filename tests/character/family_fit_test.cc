@@ -27,9 +27,9 @@ struct ManAndWoman {
 
 ManAndWoman Import() {
   ManAndWoman out;
-  Result<FamilyImport> imported = ImportGltfFamily(
+  absl::StatusOr<FamilyImport> imported = ImportGltfFamily(
       {kCharacters + "/mh_male_average.glb", kCharacters + "/mh_female_average.glb"});
-  EXPECT_TRUE(imported.ok()) << imported.error().ToString();
+  EXPECT_TRUE(imported.ok()) << imported.status();
   if (!imported.ok()) return out;
   AuraOptions options;
   options.allow_all_skin_tets = true;

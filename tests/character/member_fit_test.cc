@@ -25,7 +25,9 @@ const TemplateAndWoman& Shared() {
     EXPECT_TRUE(tmpl.ok()) << tmpl.status();
     EXPECT_TRUE(woman.ok()) << woman.status();
     if (!tmpl.ok() || !woman.ok()) return out;
-    out.family = FamilyTemplateFromModel(**tmpl);
+    auto family = FamilyTemplateFromModel(**tmpl);
+    EXPECT_TRUE(family.ok()) << family.status();
+    if (family.ok()) out.family = *std::move(family);
     out.woman = (*woman)->body;
     return out;
   }();

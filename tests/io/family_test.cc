@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "absl/strings/match.h"
 #include "core/geometry/mesh_topology.h"
 #include "tests/io/test_character.h"
 
@@ -30,10 +31,10 @@ TEST(GltfFamily, ImportsTheFourMakeHumanCharacters) {
     GTEST_SKIP() << "no shared characters at " << kCharacters;
   }
   const auto start = std::chrono::steady_clock::now();
-  const Result<FamilyImport> family = ImportGltfFamily(MakeHumanPaths());
+  const absl::StatusOr<FamilyImport> family = ImportGltfFamily(MakeHumanPaths());
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  ASSERT_TRUE(family.ok()) << family.error().ToString();
+  ASSERT_TRUE(family.ok()) << family.status().message();
   ASSERT_EQ(family->bodies.size(), 4u);
   for (int i = 0; i < 4; ++i) {
     const Body& b = family->bodies[i];
@@ -106,15 +107,15 @@ TEST(GltfFamily, RefusesAMemberWithDifferentTriangles) {
   }
   const std::string altered = testing::TempDir("family") + "/mh_altered.glb";
   WriteWithAlteredTriangles(kCharacters + "/mh_male_tall.glb", altered);
-  const Result<FamilyImport> family =
+  const absl::StatusOr<FamilyImport> family =
       ImportGltfFamily({kCharacters + "/mh_male_average.glb", altered});
   ASSERT_FALSE(family.ok());
-  EXPECT_EQ(family.error().code, ImportErrorCode::kTopologyMismatch);
-  EXPECT_EQ(family.error().file, altered);
-  EXPECT_NE(family.error().message.find("2 triangles differ from the template's, first "
-                                        "triangle 0"),
+  EXPECT_EQ(ImportFailureOf(family.status()), ImportFailure::kTopologyMismatch);
+  EXPECT_TRUE(absl::StartsWith(family.status().message(), altered + ": "));
+  EXPECT_NE(family.status().message().find("2 triangles differ from the template's, first "
+                                           "triangle 0"),
             std::string::npos)
-      << family.error().ToString();
+      << family.status().message();
 }
 
 TEST(GltfFamily, RefusesAMemberWithDifferentVertexCount) {
@@ -124,14 +125,16 @@ TEST(GltfFamily, RefusesAMemberWithDifferentVertexCount) {
   ASSERT_EQ(testing::WriteTestCharacter(dir + "/open.glb", open), "");
   ASSERT_EQ(testing::WriteTestCharacter(dir + "/closed.glb", closed), "");
   // Open box: 8 welded + 1 hole vertex; closed box: 8.
-  const Result<FamilyImport> family = ImportGltfFamily({dir + "/open.glb", dir + "/closed.glb"});
+  const absl::StatusOr<FamilyImport> family =
+      ImportGltfFamily({dir + "/open.glb", dir + "/closed.glb"});
   ASSERT_FALSE(family.ok());
-  EXPECT_EQ(family.error().ToString(),
+  EXPECT_EQ(family.status().message(),
             dir + "/closed.glb: skin topology differs from the family template " + dir +
                 "/open.glb: 8 skin vertices after welding, the template has 9; all members "
                 "must be exported from one base mesh");
   EXPECT_FALSE(ImportGltfFamily({}).ok());
-  const Result<FamilyImport> same = ImportGltfFamily({dir + "/open.glb", dir + "/open.glb"});
+  const absl::StatusOr<FamilyImport> same =
+      ImportGltfFamily({dir + "/open.glb", dir + "/open.glb"});
   EXPECT_TRUE(same.ok());
 }
 

@@ -4,6 +4,7 @@
 
 #include <fstream>
 
+#include "absl/strings/match.h"
 #include "core/geometry/mesh_topology.h"
 #include "tests/io/test_character.h"
 
@@ -15,7 +16,7 @@ using testing::TestCharacterSpec;
 ImportResult WriteAndImport(const std::string& file, const TestCharacterSpec& spec) {
   const std::string path = testing::TempDir("import") + "/" + file;
   const std::string err = testing::WriteTestCharacter(path, spec);
-  if (!err.empty()) return ImportError{ImportErrorCode::kInvalidFile, path, err};
+  if (!err.empty()) return ImportError(ImportFailure::kInvalidFile, path, err);
   return ImportGltfCharacter(path);
 }
 
@@ -58,7 +59,7 @@ void ExpectTestBox(const ImportedCharacter& c) {
 
 TEST(GltfImport, SkinnedTwoBoneBoxWithHoleGlb) {
   const ImportResult r = WriteAndImport("box.glb", {});
-  ASSERT_TRUE(r.ok()) << r.error().ToString();
+  ASSERT_TRUE(r.ok()) << r.status().message();
   ExpectTestBox(r.value());
   EXPECT_TRUE(r->report.warnings.empty()) << r->report.Summary();
 }
@@ -69,7 +70,7 @@ TEST(GltfImport, AsciiGltfCentimetresFacingMinusZ) {
   spec.root_scale = 0.01;    // stored in centimetres under a scaled root node
   spec.face_minus_z = true;  // turned around: must come back facing +Z
   const ImportResult r = WriteAndImport("box.gltf", spec);
-  ASSERT_TRUE(r.ok()) << r.error().ToString();
+  ASSERT_TRUE(r.ok()) << r.status().message();
   ExpectTestBox(r.value());
   ASSERT_EQ(r->report.warnings.size(), 1u) << r->report.Summary();
   EXPECT_NE(r->report.warnings[0].find("faced -Z"), std::string::npos);
@@ -82,10 +83,11 @@ TEST(GltfImport, LargeHoleIsRefusedWithCounts) {
   options.max_hole_vertices = 3;
   const ImportResult r = ImportGltfCharacter(path, options);
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().code, ImportErrorCode::kNotClosed);
-  EXPECT_EQ(r.error().file, path);
-  EXPECT_NE(r.error().message.find("4 boundary edges"), std::string::npos) << r.error().message;
-  EXPECT_NE(r.error().message.find("raise max_hole_vertices"), std::string::npos);
+  EXPECT_EQ(ImportFailureOf(r.status()), ImportFailure::kNotClosed);
+  EXPECT_TRUE(absl::StartsWith(r.status().message(), path + ": "));
+  EXPECT_NE(r.status().message().find("4 boundary edges"), std::string::npos)
+      << r.status().message();
+  EXPECT_NE(r.status().message().find("raise max_hole_vertices"), std::string::npos);
 }
 
 TEST(GltfImport, FileWithoutSkinIsRefused) {
@@ -93,22 +95,22 @@ TEST(GltfImport, FileWithoutSkinIsRefused) {
   spec.skinned = false;
   const ImportResult r = WriteAndImport("unskinned.glb", spec);
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().code, ImportErrorCode::kNoSkin);
-  EXPECT_NE(r.error().ToString().find("unskinned.glb: no skinned triangle mesh"), std::string::npos)
-      << r.error().ToString();
+  EXPECT_EQ(ImportFailureOf(r.status()), ImportFailure::kNoSkin);
+  EXPECT_NE(r.status().message().find("unskinned.glb: no skinned triangle mesh"), std::string::npos)
+      << r.status().message();
 }
 
 TEST(GltfImport, MissingEmptyAndCorruptFilesGiveClearErrors) {
   const std::string dir = testing::TempDir("corrupt");
   const ImportResult missing = ImportGltfCharacter(dir + "/nope.glb");
   ASSERT_FALSE(missing.ok());
-  EXPECT_EQ(missing.error().code, ImportErrorCode::kNotFound);
+  EXPECT_EQ(ImportFailureOf(missing.status()), ImportFailure::kNotFound);
 
   std::ofstream(dir + "/empty.glb").close();
   const ImportResult empty = ImportGltfCharacter(dir + "/empty.glb");
   ASSERT_FALSE(empty.ok());
-  EXPECT_EQ(empty.error().code, ImportErrorCode::kInvalidFile);
-  EXPECT_NE(empty.error().message.find("not a readable glTF 2.0 file"), std::string::npos);
+  EXPECT_EQ(ImportFailureOf(empty.status()), ImportFailure::kInvalidFile);
+  EXPECT_NE(empty.status().message().find("not a readable glTF 2.0 file"), std::string::npos);
 
   // A valid .glb cut in half: the header promises more bytes than the file holds.
   const std::string good = dir + "/good.glb";
@@ -118,28 +120,28 @@ TEST(GltfImport, MissingEmptyAndCorruptFilesGiveClearErrors) {
   std::ofstream(dir + "/cut.glb", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
   const ImportResult cut = ImportGltfCharacter(dir + "/cut.glb");
   ASSERT_FALSE(cut.ok());
-  EXPECT_EQ(cut.error().code, ImportErrorCode::kInvalidFile) << cut.error().ToString();
+  EXPECT_EQ(ImportFailureOf(cut.status()), ImportFailure::kInvalidFile) << cut.status().message();
 
   std::ofstream(dir + "/junk.gltf") << "{ this is not json";
   const ImportResult junk = ImportGltfCharacter(dir + "/junk.gltf");
   ASSERT_FALSE(junk.ok());
-  EXPECT_EQ(junk.error().code, ImportErrorCode::kInvalidFile);
-  EXPECT_EQ(junk.error().file, dir + "/junk.gltf");
+  EXPECT_EQ(ImportFailureOf(junk.status()), ImportFailure::kInvalidFile);
+  EXPECT_TRUE(absl::StartsWith(junk.status().message(), dir + "/junk.gltf" + ": "));
 }
 
 TEST(GltfImport, UnmappableRigNamesTheMissingJoints) {
   const std::string path = testing::TempDir("unmapped") + "/box.glb";
   ASSERT_EQ(testing::WriteTestCharacter(path, {}), "");
-  const Result<JointMapTable> table = ParseJointMap("mixamorig:Hips pelvis\n", "hips.map");
+  const absl::StatusOr<JointMap> table = ParseJointMap("mixamorig:Hips pelvis\n", "hips.map");
   ASSERT_TRUE(table.ok());
   ImportOptions options;
   options.joint_map = &table.value();
   const ImportResult r = ImportGltfCharacter(path, options);
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().code, ImportErrorCode::kUnmappedRig);
-  EXPECT_NE(r.error().ToString().find("box.glb: rig cannot be mapped with table 'hips.map'"),
+  EXPECT_EQ(ImportFailureOf(r.status()), ImportFailure::kUnmappedRig);
+  EXPECT_NE(r.status().message().find("box.glb: rig cannot be mapped with table 'hips.map'"),
             std::string::npos)
-      << r.error().ToString();
+      << r.status().message();
 }
 
 }  // namespace

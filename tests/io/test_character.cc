@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/io/joint_map.h"
+#include "core/skeleton/joint_map.h"
 
 namespace aura::testing {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "core/motion/source_actor_skeleton.h"
+#include "core/motion/skeleton_from_bvh.h"
 #include "tests/motion/test_skeletons.h"
 
 namespace aura {
@@ -14,13 +14,13 @@ struct Fixture {
   Skeleton source_rest = testing::TestSkeleton(/*a_pose=*/false);  // the capture's T-pose
   std::vector<Pose> truth;
   BvhClip clip;
-  SourceSkeleton source;
+  BvhJointMapping source;
 
   explicit Fixture(int frames) {
     std::mt19937 rng(11);
     for (int f = 0; f < frames; ++f) truth.push_back(testing::RandomPose(source_rest, rng, 1.2));
     clip = testing::CanonicalBvh(source_rest, truth, 100.0);  // centimetres
-    source = *MapSourceSkeleton(clip, *ParseSourceJointMap(testing::IdentityMapText(), "id"));
+    source = *MapBvhJoints(clip, *ParseJointMap(testing::IdentityMapText(), "id"));
   }
 };
 
@@ -65,8 +65,8 @@ TEST(BoneDirectionRetarget, TPoseMotionOnAPoseTargetKeepsBoneDirections) {
 TEST(BoneDirectionRetarget, RestToRestIsIdentity) {
   const Skeleton rest = testing::TestSkeleton(true);
   const BvhClip clip = testing::CanonicalBvh(rest, {Pose::Rest(rest)}, 1.0);
-  const SourceSkeleton source =
-      *MapSourceSkeleton(clip, *ParseSourceJointMap(testing::IdentityMapText(), "id"));
+  const BvhJointMapping source =
+      *MapBvhJoints(clip, *ParseJointMap(testing::IdentityMapText(), "id"));
   RetargetOptions options;
   options.source_height_m = 1.67;  // = stature in file units (metres here): scale 1
   absl::StatusOr<RetargetedMotion> motion = RetargetClip(clip, source, rest, options);
@@ -84,7 +84,7 @@ TEST(BoneDirectionRetarget, RestToRestIsIdentity) {
 TEST(BoneDirectionRetarget, EstimatedActorSkeletonReplaysTheCapture) {
   Fixture fx(5);
   absl::StatusOr<Skeleton> actor =
-      EstimateSourceActorSkeleton(fx.clip, fx.source, 0.01, testing::TestSkeleton(true, 1.9));
+      EstimateSkeletonFromBvh(fx.clip, fx.source, 0.01, testing::TestSkeleton(true, 1.9));
   ASSERT_TRUE(actor.ok()) << actor.status();
   EXPECT_LT((actor->rest_positions - fx.source_rest.rest_positions).cwiseAbs().maxCoeff(), 1e-12);
   RetargetOptions options;
@@ -104,15 +104,15 @@ TEST(BoneDirectionRetarget, EstimatedActorSkeletonReplaysTheCapture) {
 TEST(BoneDirectionRetarget, MissingJointsAreInterpolatedAndScaleIsRequired) {
   Fixture fx(1);
   // Drop spine2 and the third finger segments from the map.
-  SourceJointMap map = *ParseSourceJointMap(testing::IdentityMapText(), "id");
+  JointMap map = *ParseJointMap(testing::IdentityMapText(), "id");
   std::erase_if(map.entries, [](const auto& e) {
     return e.second == kSpine2 || (e.second >= kLeftIndex1 && (e.second - kLeftIndex1) % 3 == 2);
   });
-  const SourceSkeleton source = *MapSourceSkeleton(fx.clip, map);
+  const BvhJointMapping source = *MapBvhJoints(fx.clip, map);
   EXPECT_EQ(source.num_mapped, kNumJoints - 11);
   EXPECT_FALSE(SourceScale(fx.clip, source, RetargetOptions{}).ok());
   const Skeleton tmpl = testing::TestSkeleton(false, 1.75);
-  absl::StatusOr<Skeleton> actor = EstimateSourceActorSkeleton(fx.clip, source, 0.01, tmpl);
+  absl::StatusOr<Skeleton> actor = EstimateSkeletonFromBvh(fx.clip, source, 0.01, tmpl);
   ASSERT_TRUE(actor.ok());
   // spine2 on the spine1 -> spine3 line at the template's length fraction.
   const Eigen::RowVector3d s1 = actor->rest_positions.row(kSpine1),

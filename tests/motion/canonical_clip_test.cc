@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "core/motion/source_skeleton.h"
+#include "core/motion/bvh_joint_mapping.h"
 
 namespace aura {
 namespace {
@@ -38,7 +38,7 @@ TEST(CanonicalClip, WriteReadRoundTripReproducesPosesAndOffsets) {
   ASSERT_TRUE(parsed.ok()) << parsed.status();
   EXPECT_NEAR(parsed->frame_time_s, 1.0 / 60, 1e-6);
 
-  auto source = AutoMapSourceSkeleton(*parsed);
+  auto source = AutoMapBvhJoints(*parsed);
   ASSERT_TRUE(source.ok()) << source.status();
   EXPECT_EQ(source->map_name, "canonical");
   EXPECT_EQ(source->num_mapped, kNumJoints);

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "core/motion/bone_direction_retarget.h"
-#include "core/motion/source_actor_skeleton.h"
+#include "core/motion/skeleton_from_bvh.h"
 #include "tests/motion/test_skeletons.h"
 
 namespace aura {
@@ -29,7 +29,7 @@ TEST(RealClips, SalsaPairReadsMapsAndStaysApart) {
     EXPECT_EQ(clip->NumFrames(), 2242);
     EXPECT_NEAR(1 / clip->frame_time_s, 120, 0.01);
     EXPECT_TRUE(clip->warnings.empty());
-    absl::StatusOr<SourceSkeleton> source = AutoMapSourceSkeleton(*clip);
+    absl::StatusOr<BvhJointMapping> source = AutoMapBvhJoints(*clip);
     ASSERT_TRUE(source.ok()) << source.status();
     EXPECT_EQ(source->map_name, "poser");
     EXPECT_EQ(source->num_mapped, 39);  // all but spine2, the toes, the ten third finger segments
@@ -37,7 +37,7 @@ TEST(RealClips, SalsaPairReadsMapsAndStaysApart) {
     std::printf("[salsa] %s: stature %.3f units -> %.3f m at scale %.4f\n", path.c_str(), stature,
                 stature * options.source_scale, options.source_scale);
     absl::StatusOr<Skeleton> actor =
-        EstimateSourceActorSkeleton(*clip, *source, options.source_scale, tmpl);
+        EstimateSkeletonFromBvh(*clip, *source, options.source_scale, tmpl);
     ASSERT_TRUE(actor.ok());
     absl::StatusOr<RetargetedMotion> motion = RetargetClip(*clip, *source, *actor, options);
     ASSERT_TRUE(motion.ok()) << motion.status();
@@ -82,7 +82,7 @@ TEST(RealClips, CmuAssimpClipsReadAndMap) {
   for (const char* name : {"01_01.bvh", "01_03.bvh", "Boxing_Toes.bvh"}) {
     absl::StatusOr<BvhClip> clip = ReadBvhFile(kCmu + name);
     ASSERT_TRUE(clip.ok()) << clip.status();
-    absl::StatusOr<SourceSkeleton> source = AutoMapSourceSkeleton(*clip);
+    absl::StatusOr<BvhJointMapping> source = AutoMapBvhJoints(*clip);
     ASSERT_TRUE(source.ok()) << name << ": " << source.status();
     RetargetOptions options;
     options.source_height_m = 1.75;

@@ -82,7 +82,7 @@ int RunFamily(const FamilyArgs& args) {
   ImportOptions options;
   options.joint_map_file = args.joint_map;
   auto imported = ImportGltfFamily(args.gltf_paths, options);
-  if (!imported.ok()) return Fail(imported.error().ToString());
+  if (!imported.ok()) return Fail(imported.status());
   for (const ImportReport& r : imported->reports) {
     char line[512];
     std::snprintf(line, sizeof line,

@@ -1,9 +1,13 @@
-#include "core/io/joint_map.h"
+#include "core/io/skin_joint_mapping.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <sstream>
+
+#include "core/io/import_status.h"
+#include "core/motion/bvh_joint_mapping.h"
+#include "core/skeleton/joint_map.h"
 
 namespace aura {
 namespace {
@@ -67,8 +71,8 @@ int Index(const std::vector<std::string>& names, const std::string& name) {
 TEST(JointMap, MakeHumanTableMapsEveryCanonicalJoint) {
   const std::vector<std::string> names = MakeHumanNames();
   ASSERT_EQ(names.size(), 163u);
-  const Result<JointMapping> m = DetectJointMap(names);
-  ASSERT_TRUE(m.ok()) << m.error().ToString();
+  const absl::StatusOr<JointMapping> m = DetectJointMap(names);
+  ASSERT_TRUE(m.ok()) << m.status().message();
   EXPECT_EQ(m->table_name, "makehuman");
   EXPECT_TRUE(m->missing.empty());
   EXPECT_EQ(m->position_source[kPelvis], Index(names, "spine05"));
@@ -85,8 +89,8 @@ TEST(JointMap, MakeHumanTableMapsEveryCanonicalJoint) {
 TEST(JointMap, MixamoTableWithAndWithoutNamespace) {
   for (const std::string prefix : {"mixamorig:", "", "mixamorig1:"}) {
     const std::vector<std::string> names = MixamoNames(prefix);
-    const Result<JointMapping> m = DetectJointMap(names);
-    ASSERT_TRUE(m.ok()) << prefix << ": " << m.error().ToString();
+    const absl::StatusOr<JointMapping> m = DetectJointMap(names);
+    ASSERT_TRUE(m.ok()) << prefix << ": " << m.status().message();
     EXPECT_EQ(m->table_name, "mixamo");
     EXPECT_EQ(m->position_source[kLeftShoulder], Index(names, prefix + "LeftArm"));
     EXPECT_EQ(m->position_source[kRightRing2], Index(names, prefix + "RightHandRing2"));
@@ -99,18 +103,20 @@ TEST(JointMap, UnmappableRigListsMissingJoints) {
   std::vector<std::string> names = MixamoNames("mixamorig:");
   names.erase(names.begin() + Index(names, "mixamorig:LeftHand"));
   names.erase(names.begin() + Index(names, "mixamorig:Neck"));
-  const Result<JointMapping> m = DetectJointMap(names);
+  const absl::StatusOr<JointMapping> m = DetectJointMap(names);
   ASSERT_FALSE(m.ok());
-  EXPECT_EQ(m.error().code, ImportErrorCode::kUnmappedRig);
-  EXPECT_NE(m.error().message.find("mixamo, 50/52"), std::string::npos) << m.error().message;
-  EXPECT_NE(m.error().message.find("neck, left_wrist"), std::string::npos) << m.error().message;
+  EXPECT_TRUE(absl::IsFailedPrecondition(m.status()));
+  EXPECT_EQ(ImportFailureOf(m.status()), ImportFailure::kUnmappedRig);
+  EXPECT_NE(m.status().message().find("mixamo, 50/52"), std::string::npos) << m.status().message();
+  EXPECT_NE(m.status().message().find("neck, left_wrist"), std::string::npos)
+      << m.status().message();
 }
 
 TEST(JointMap, ParsesMapFilesWithComments) {
-  const Result<JointMapTable> t = ParseJointMap(
+  const absl::StatusOr<JointMap> t = ParseJointMap(
       "# my rig\n\nroot  pelvis   # the hips\n  arm.L left_shoulder\narm2.L left_shoulder\n",
       "my.map");
-  ASSERT_TRUE(t.ok()) << t.error().ToString();
+  ASSERT_TRUE(t.ok()) << t.status().message();
   ASSERT_EQ(t->entries.size(), 3u);
   EXPECT_EQ(t->entries[0], std::make_pair(std::string("root"), static_cast<int>(kPelvis)));
   // The first of several sources gives the position; all give weight.
@@ -123,18 +129,75 @@ TEST(JointMap, ParsesMapFilesWithComments) {
 }
 
 TEST(JointMap, MapFileErrorsNameFileAndLine) {
-  const Result<JointMapTable> unknown = ParseJointMap("a pelvis\nb left_elbowz\n", "rig.map");
+  const absl::StatusOr<JointMap> unknown = ParseJointMap("a pelvis\nb left_elbowz\n", "rig.map");
   ASSERT_FALSE(unknown.ok());
-  EXPECT_EQ(unknown.error().ToString(),
+  EXPECT_EQ(unknown.status().message(),
             "rig.map: line 2: 'left_elbowz' is not a canonical joint name (see joints.h)");
-  const Result<JointMapTable> single = ParseJointMap("onlyone\n", "rig.map");
+  const absl::StatusOr<JointMap> single = ParseJointMap("onlyone\n", "rig.map");
   ASSERT_FALSE(single.ok());
-  EXPECT_NE(single.error().message.find("line 1"), std::string::npos);
+  EXPECT_NE(single.status().message().find("line 1"), std::string::npos);
   EXPECT_FALSE(ParseJointMap("a pelvis extra\n", "rig.map").ok());
   EXPECT_FALSE(ParseJointMap("# nothing\n", "rig.map").ok());
-  const Result<JointMapTable> missing = LoadJointMapFile("/nonexistent/rig.map");
+  const absl::StatusOr<JointMap> missing = ReadJointMapFile("/nonexistent/rig.map");
   ASSERT_FALSE(missing.ok());
-  EXPECT_EQ(missing.error().code, ImportErrorCode::kNotFound);
+  EXPECT_TRUE(absl::IsNotFound(missing.status())) << missing.status();
+  EXPECT_EQ(missing.status().message(), "/nonexistent/rig.map: cannot open joint map file");
+}
+
+// One map file serves a skinned rig and a motion clip of the same rig alike: one parser, one
+// name-matching rule, so both uses pick the same source joint for every canonical joint.
+TEST(JointMap, OneMapFileParsesIdenticallyForSkinsAndClips) {
+  const std::string text =
+      "# a rig with a namespace\n"
+      "Hips pelvis\nLeftUpLeg left_hip\nRightUpLeg right_hip\nLeftLeg left_knee\n"
+      "RightLeg right_knee\nLeftFoot left_ankle\nRightFoot right_ankle\nHead head\n"
+      "LeftArm left_shoulder\nRightArm right_shoulder\nLeftForeArm left_elbow\n"
+      "RightForeArm right_elbow\nLeftHand left_wrist\r\nRightHand\tright_wrist\n";
+  const absl::StatusOr<JointMap> map = ParseJointMap(text, "rig.map");
+  ASSERT_TRUE(map.ok()) << map.status();
+  EXPECT_EQ(map->name, "rig.map");
+  ASSERT_EQ(map->entries.size(), 14u);
+
+  // The same rig as a BVH clip: a chain of the map's joints, with a namespace prefix.
+  BvhClip clip;
+  std::vector<std::string> names;
+  for (const auto& [source, joint] : map->entries) {
+    BvhJoint j;
+    j.name = "rig:" + source;
+    // Canonical parent's source joint if listed, else the root: keeps the hierarchy valid.
+    int parent = kJointParents[joint];
+    while (parent > 0 && std::none_of(map->entries.begin(), map->entries.end(),
+                                      [&](const auto& e) { return e.second == parent; })) {
+      parent = kJointParents[parent];
+    }
+    j.parent = -1;
+    for (size_t k = 0; k < map->entries.size() && joint != kPelvis; ++k) {
+      if (map->entries[k].second == std::max(parent, 0)) j.parent = static_cast<int>(k);
+    }
+    clip.joints.push_back(j);
+    names.push_back(j.name);
+  }
+  const JointMapping skin = ApplyJointMap(*map, names);
+  const absl::StatusOr<BvhJointMapping> motion = MapBvhJoints(clip, *map);
+  ASSERT_TRUE(motion.ok()) << motion.status();
+  EXPECT_EQ(skin.table_name, motion->map_name);
+  EXPECT_EQ(skin.coverage, motion->num_mapped);
+  for (int j = 0; j < kNumJoints; ++j) {
+    EXPECT_EQ(skin.position_source[j], motion->source_joint[j]) << kJointNames[j];
+  }
+  // And the same file's errors read the same for both.
+  EXPECT_EQ(ParseJointMap("Hips pelvis\nLeftUpLeg left_hipp\n", "rig.map").status().message(),
+            "rig.map: line 2: 'left_hipp' is not a canonical joint name (see joints.h)");
+}
+
+TEST(JointMap, BuiltInConventionsAreListedOnceForEachUse) {
+  std::vector<std::string> skins, clips;
+  for (const JointMap* m : BuiltInJointMaps(JointMapUse::kSkinnedMesh)) skins.push_back(m->name);
+  for (const JointMap* m : BuiltInJointMaps(JointMapUse::kMotionClip)) clips.push_back(m->name);
+  EXPECT_EQ(skins, (std::vector<std::string>{"makehuman", "mixamo"}));
+  EXPECT_EQ(clips, (std::vector<std::string>{"cmu", "poser", "mocap", "canonical"}));
+  EXPECT_EQ(CmuJointMap().entries.size(), 28u);
+  EXPECT_EQ(CanonicalJointMap().entries.size(), static_cast<size_t>(kNumJoints));
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
-// A canonical skeleton with the bone lengths a position-only capture rig measures.
+// The source actor's own canonical skeleton from a position-only capture rig: the bone lengths
+// it measures (skeleton_from_bvh.h does the same from a BVH clip's rest offsets).
 //
 // For every observed canonical joint j (PositionLayout) with a nearest observed canonical
 // ancestor a, the distance |x_j - x_a| is measured on each of the first N frames where both are

@@ -1,8 +1,10 @@
-// Which BVH joint plays which canonical joint (joints.h): name maps and their validation.
+// Which BVH joint plays which canonical joint (joints.h): a joint map (core/skeleton/
+// joint_map.h: the map type, its file format, the name matching and the built-in maps)
+// applied to a clip and validated against its hierarchy.
 //
-// A map lists (source name, canonical joint) pairs. A canonical joint may be listed several
-// times with alternative source names (CMU conversions spell the finger "LFingers" or
-// "LeftHandIndex1"); the first one present in the clip wins. A source joint is mapped to the
+// A canonical joint may be listed several times with alternative source names (CMU
+// conversions spell the finger "LFingers" or "LeftHandIndex1"); the first one present in the
+// clip wins. A source joint is mapped to the
 // canonical joint whose POSITION it shares: its rotation drives the bone that starts there
 // (CMU "LeftUpLeg" is left_hip, Poser "lThigh" is left_hip). Source joints not in the map
 // (CMU "LHipJoint", "LowerBack", "Neck"; Poser "lButtock", eyes) still move their children
@@ -16,11 +18,6 @@
 //
 // Source skeletons are assumed to be in the canonical axes at rest: +Y up, facing +Z, left at
 // +X (true of CMU, Poser/Daz and MotionBuilder exports); units are arbitrary.
-//
-// Map file format, for rigs without a built-in map:
-//   # comment to end of line; blank lines ignored
-//   <source_name> <canonical_name>        e.g. "lThigh left_hip"
-// Source names may not contain spaces; canonical names are those of kJointNames.
 #pragma once
 
 #include <array>
@@ -31,51 +28,39 @@
 
 #include "absl/status/statusor.h"
 #include "core/motion/bvh.h"
+#include "core/skeleton/joint_map.h"
 #include "core/skeleton/joints.h"
 
 namespace aura {
-
-struct SourceJointMap {
-  std::string name;  // "cmu", "poser", "mocap", or the map file's path
-  std::vector<std::pair<std::string, int>> entries;  // source name -> canonical joint
-};
-
-// Built-in maps; see source_skeleton.cc for the choice of each entry.
-const SourceJointMap& CmuBvhJointMap();    // CMU cgspeed conversion: Hips, LeftUpLeg, ...
-const SourceJointMap& PoserBvhJointMap();  // Poser/Daz: hip, abdomen, chest, lThigh, ...
-const SourceJointMap& MocapBvhJointMap();  // MotionBuilder-style: Hips, Ab, Chest, LeftHip, ...
-// The canonical SMPL-H names (joints.h), as Aura writes them (canonical_clip.h).
-const SourceJointMap& CanonicalBvhJointMap();
-std::vector<const SourceJointMap*> BuiltInBvhJointMaps();
-
-absl::StatusOr<SourceJointMap> ParseSourceJointMap(std::string_view text, std::string_view label);
-absl::StatusOr<SourceJointMap> ReadSourceJointMapFile(const std::string& path);
 
 // Canonical joints every map must provide: without them there is no body to retarget.
 inline constexpr std::array<int, 14> kRequiredSourceJoints = {
     kPelvis, kLeftHip,      kRightHip,      kLeftKnee,  kRightKnee,  kLeftAnkle, kRightAnkle,
     kHead,   kLeftShoulder, kRightShoulder, kLeftElbow, kRightElbow, kLeftWrist, kRightWrist};
 
-struct SourceSkeleton {
+// A joint map applied to one clip.
+struct BvhJointMapping {
   std::string map_name;
   std::array<int, kNumJoints> source_joint;  // BVH joint index per canonical joint, -1: none
   int num_mapped = 0;
   std::vector<std::string> unused_source_joints;  // BVH joints no canonical joint names
 };
 
-// Applies `map` to `clip`'s joint names (exact, else after dropping a "namespace:" prefix).
+// Applies `map` to `clip`'s joint names (JointNameMatcher: exact, else after dropping a
+// "namespace:" prefix).
 // INVALID_ARGUMENT when a required joint is missing, a source joint is named twice, or the
 // mapped joints contradict the BVH hierarchy (a canonical child whose source joint is not a
 // descendant of its canonical parent's source joint).
-absl::StatusOr<SourceSkeleton> MapSourceSkeleton(const BvhClip& clip, const SourceJointMap& map);
+absl::StatusOr<BvhJointMapping> MapBvhJoints(const BvhClip& clip, const JointMap& map);
 
-// The built-in map that validates and maps the most canonical joints.
-absl::StatusOr<SourceSkeleton> AutoMapSourceSkeleton(const BvhClip& clip);
+// The built-in motion-clip map (BuiltInJointMaps(kMotionClip)) that validates and maps the
+// most canonical joints.
+absl::StatusOr<BvhJointMapping> AutoMapBvhJoints(const BvhClip& clip);
 
 // Sole-to-crown height of the source skeleton at its BVH rest pose, file units: from the lowest
 // joint or End Site to the crown. The crown is the head's End Site when it points up (CMU,
 // MotionBuilder); otherwise (Poser: only the eyes end there) the head joint is taken to sit at
 // 0.895 of the stature, Drillis & Contini's fraction (as core/body/proportions.h).
-double SourceRestStature(const BvhClip& clip, const SourceSkeleton& source);
+double SourceRestStature(const BvhClip& clip, const BvhJointMapping& source);
 
 }  // namespace aura

@@ -1,4 +1,4 @@
-#include "core/motion/source_actor_skeleton.h"
+#include "core/motion/skeleton_from_bvh.h"
 
 #include <algorithm>
 
@@ -17,9 +17,8 @@ bool IsAncestor(int ancestor, int joint) {
 
 }  // namespace
 
-absl::StatusOr<Skeleton> EstimateSourceActorSkeleton(const BvhClip& clip,
-                                                     const SourceSkeleton& source, double scale,
-                                                     const Skeleton& template_skeleton) {
+absl::StatusOr<Skeleton> EstimateSkeletonFromBvh(const BvhClip& clip, const BvhJointMapping& source,
+                                                 double scale, const Skeleton& template_skeleton) {
   if (!(scale > 0)) return absl::InvalidArgumentError("scale must be positive");
   RetargetOptions options;
   options.source_scale = scale;

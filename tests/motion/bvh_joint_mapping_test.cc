@@ -1,4 +1,4 @@
-#include "core/motion/source_skeleton.h"
+#include "core/motion/bvh_joint_mapping.h"
 
 #include <gtest/gtest.h>
 
@@ -11,23 +11,23 @@ BvhClip CanonicalClip() {
   return testing::CanonicalBvh(testing::TestSkeleton(false), {Pose()}, 100.0);
 }
 
-TEST(SourceJointMap, ParsesMapFilesWithComments) {
-  absl::StatusOr<SourceJointMap> map = ParseSourceJointMap(
+TEST(BvhJointMapping, ParsesMapFilesWithComments) {
+  absl::StatusOr<JointMap> map = ParseJointMap(
       "# my rig\n\nBip_Pelvis pelvis  # the root\r\nBip_L_Thigh\tleft_hip\n", "rig.map");
   ASSERT_TRUE(map.ok()) << map.status();
   ASSERT_EQ(map->entries.size(), 2u);
   EXPECT_EQ(map->entries[1].first, "Bip_L_Thigh");
   EXPECT_EQ(map->entries[1].second, kLeftHip);
-  absl::StatusOr<SourceJointMap> bad = ParseSourceJointMap("a pelvis\nb left_thumb9\n", "rig.map");
+  absl::StatusOr<JointMap> bad = ParseJointMap("a pelvis\nb left_thumb9\n", "rig.map");
   ASSERT_FALSE(bad.ok());
-  EXPECT_NE(bad.status().message().find("rig.map:2:"), std::string::npos) << bad.status();
+  EXPECT_NE(bad.status().message().find("rig.map: line 2:"), std::string::npos) << bad.status();
 }
 
-TEST(SourceJointMap, MapsEveryJointOfACanonicalClip) {
-  absl::StatusOr<SourceJointMap> map = ParseSourceJointMap(testing::IdentityMapText(), "id");
+TEST(BvhJointMapping, MapsEveryJointOfACanonicalClip) {
+  absl::StatusOr<JointMap> map = ParseJointMap(testing::IdentityMapText(), "id");
   ASSERT_TRUE(map.ok());
   const BvhClip clip = CanonicalClip();
-  absl::StatusOr<SourceSkeleton> source = MapSourceSkeleton(clip, *map);
+  absl::StatusOr<BvhJointMapping> source = MapBvhJoints(clip, *map);
   ASSERT_TRUE(source.ok()) << source.status();
   EXPECT_EQ(source->num_mapped, kNumJoints);
   EXPECT_TRUE(source->unused_source_joints.empty());
@@ -35,34 +35,34 @@ TEST(SourceJointMap, MapsEveryJointOfACanonicalClip) {
     EXPECT_EQ(clip.joints[source->source_joint[j]].name, kJointNames[j]);
   }
   // Aura's own output is recognised by the built-in canonical map.
-  absl::StatusOr<SourceSkeleton> detected = AutoMapSourceSkeleton(clip);
+  absl::StatusOr<BvhJointMapping> detected = AutoMapBvhJoints(clip);
   ASSERT_TRUE(detected.ok()) << detected.status();
   EXPECT_EQ(detected->map_name, "canonical");
   EXPECT_EQ(detected->num_mapped, kNumJoints);
 }
 
-TEST(SourceJointMap, RejectsMissingRequiredAndContradictoryMaps) {
+TEST(BvhJointMapping, RejectsMissingRequiredAndContradictoryMaps) {
   const BvhClip clip = CanonicalClip();
-  SourceJointMap map{"partial", {{"pelvis", kPelvis}, {"head", kHead}}};
-  absl::StatusOr<SourceSkeleton> partial = MapSourceSkeleton(clip, map);
+  JointMap map{"partial", {{"pelvis", kPelvis}, {"head", kHead}}};
+  absl::StatusOr<BvhJointMapping> partial = MapBvhJoints(clip, map);
   ASSERT_FALSE(partial.ok());
   EXPECT_NE(partial.status().message().find("left_hip"), std::string::npos);
   // Swapping knee and ankle contradicts the hierarchy.
-  absl::StatusOr<SourceJointMap> swapped = ParseSourceJointMap(testing::IdentityMapText(), "x");
+  absl::StatusOr<JointMap> swapped = ParseJointMap(testing::IdentityMapText(), "x");
   for (auto& [name, joint] : swapped->entries) {
     if (joint == kLeftKnee)
       joint = kLeftAnkle;
     else if (joint == kLeftAnkle)
       joint = kLeftKnee;
   }
-  EXPECT_FALSE(MapSourceSkeleton(clip, *swapped).ok());
+  EXPECT_FALSE(MapBvhJoints(clip, *swapped).ok());
 }
 
-TEST(SourceJointMap, NamespacePrefixesAreIgnoredAndStatureMeasured) {
+TEST(BvhJointMapping, NamespacePrefixesAreIgnoredAndStatureMeasured) {
   BvhClip clip = CanonicalClip();
   for (BvhJoint& j : clip.joints) j.name = "rig:" + j.name;
-  absl::StatusOr<SourceSkeleton> source =
-      MapSourceSkeleton(clip, *ParseSourceJointMap(testing::IdentityMapText(), "id"));
+  absl::StatusOr<BvhJointMapping> source =
+      MapBvhJoints(clip, *ParseJointMap(testing::IdentityMapText(), "id"));
   ASSERT_TRUE(source.ok()) << source.status();
   EXPECT_EQ(source->num_mapped, kNumJoints);
   // The head's End Site points up 0.12 m above the head joint (1.55 m); the foot End Sites

@@ -1,4 +1,4 @@
-#include "core/motion/position_skeleton.h"
+#include "core/motion/skeleton_from_positions.h"
 
 #include <algorithm>
 #include <array>
