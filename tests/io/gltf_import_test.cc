@@ -96,6 +96,7 @@ TEST(GltfImport, FileWithoutSkinIsRefused) {
   const ImportResult r = WriteAndImport("unskinned.glb", spec);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(ImportFailureOf(r.status()), ImportFailure::kNoSkin);
+  EXPECT_TRUE(absl::IsFailedPrecondition(r.status())) << r.status();
   EXPECT_NE(r.status().message().find("unskinned.glb: no skinned triangle mesh"), std::string::npos)
       << r.status().message();
 }
@@ -105,11 +106,13 @@ TEST(GltfImport, MissingEmptyAndCorruptFilesGiveClearErrors) {
   const ImportResult missing = ImportGltfCharacter(dir + "/nope.glb");
   ASSERT_FALSE(missing.ok());
   EXPECT_EQ(ImportFailureOf(missing.status()), ImportFailure::kNotFound);
+  EXPECT_TRUE(absl::IsNotFound(missing.status())) << missing.status();
 
   std::ofstream(dir + "/empty.glb").close();
   const ImportResult empty = ImportGltfCharacter(dir + "/empty.glb");
   ASSERT_FALSE(empty.ok());
   EXPECT_EQ(ImportFailureOf(empty.status()), ImportFailure::kInvalidFile);
+  EXPECT_TRUE(absl::IsInvalidArgument(empty.status())) << empty.status();
   EXPECT_NE(empty.status().message().find("not a readable glTF 2.0 file"), std::string::npos);
 
   // A valid .glb cut in half: the header promises more bytes than the file holds.
