@@ -62,8 +62,8 @@ absl::Status RequireClosed(const TriMesh& mesh, const char* what) {
 
 // The options and the skin the build can start from.
 absl::Status CheckInputs(const TriMesh& skin, const AuraOptions& options) {
-  if (const std::string err = options.IsValid(); !err.empty())
-    return absl::InvalidArgumentError("BuildTemplateAura: " + err);
+  if (const absl::Status s = options.Validate(); !s.ok())
+    return absl::InvalidArgumentError("BuildTemplateAura: " + std::string(s.message()));
   const MeshTopologyReport topo = AnalyzeTopology(skin);
   if (!topo.closed_manifold())
     return absl::InvalidArgumentError("BuildTemplateAura: skin is not a closed manifold: " +

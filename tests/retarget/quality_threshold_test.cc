@@ -1,5 +1,5 @@
-// The engine's quality bar on short generated scenes (the engine issue's "done means", here on
-// 1.5 s clips so the suite stays fast; the full-length table comes from aura-retarget): a
+// The engine's quality bar on short generated scenes (1.5 s clips, so the suite stays fast;
+// the full-length table comes from aura-retarget): a
 // shoulder rub, a handshake and a punch authored on the average pair, retargeted by the batch
 // program's own path onto pairs of other heights and builds. The punch onto short + thin is
 // the case the contact falloff of eq. (10) exists for (session_options.h): with the paper's
@@ -55,11 +55,14 @@ std::string SceneDir(scene::SceneKind kind) {
   return dirs.emplace(kind, dir.string()).first->second;
 }
 
+// The bars hold for the program's guarded runs (aura-retarget --guard-rounds 2): the guard is
+// off by default, as in a stream.
+constexpr int kGuardRounds = 2;
+
 nlohmann::json Retarget(scene::SceneKind kind, const std::array<std::string, 2>& targets,
                         RetargetMethod method,
                         double penetration_reweight = SessionOptions{}.penetration_reweight,
-                        const std::string& extension = ".bvh",
-                        int guard_rounds = BatchSessionOptions().guard_rounds) {
+                        const std::string& extension = ".bvh", int guard_rounds = kGuardRounds) {
   const std::string dir = SceneDir(kind);
   BatchRequest request;
   request.sources = {dir + "/a" + extension, dir + "/b" + extension};
@@ -129,14 +132,14 @@ TEST(PenetrationReweightTest, HoldsTheHandOutOfThePartnersShoulder) {
   ExpectShallowerWithContactKept(on, off, "the reweighting");
 }
 
-// The penetration guard (penetration_guard.h, on in batch) on the shoulder rub onto tall +
+// The penetration guard (penetration_guard.h, kGuardRounds rounds) on the shoulder rub onto tall +
 // heavy, where the tall hand sinks into the heavy shoulder without it: shallower with it, the
 // contact kept.
 TEST(PenetrationGuardTest, PushesTheHandOutOfThePartnersShoulder) {
   const std::array<std::string, 2> targets = {"tall", "heavy"};
   const double reweight_off = SessionOptions{}.penetration_reweight;
-  const nlohmann::json on =
-      Retarget(scene::SceneKind::kShoulderRub, targets, RetargetMethod::kAura, reweight_off, ".bvh", 2);
+  const nlohmann::json on = Retarget(scene::SceneKind::kShoulderRub, targets, RetargetMethod::kAura,
+                                     reweight_off, ".bvh", kGuardRounds);
   const nlohmann::json off =
       Retarget(scene::SceneKind::kShoulderRub, targets, RetargetMethod::kAura, reweight_off, ".bvh", 0);
   ExpectShallowerWithContactKept(on, off, "the guard");
