@@ -91,7 +91,7 @@ std::vector<StageAllocations> AllocationsPerFrame(int guard_rounds) {
   config.sources[0].character = (*registry)->Find("average_man");
   config.sources[1].character = (*registry)->Find("average_woman");
   config.targets = {(*registry)->Find("tall"), (*registry)->Find("heavy")};
-  config.guard_rounds = guard_rounds;
+  config.options.guard_rounds = guard_rounds;
   absl::StatusOr<std::unique_ptr<RetargetSessionEngine>> engine = AuraEngineFactory(*registry)();
   EXPECT_TRUE(engine.ok()) << engine.status();
   if (!engine.ok()) return {};
