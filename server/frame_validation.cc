@@ -80,7 +80,7 @@ absl::Status DecodePositions(const SourcePose& in, uint64_t frame, int person,
     return FrameError(frame, person, "layout",
                       absl::StrCat("joint_positions need a layout (CANONICAL_52, KINECT_V2_25 "
                                    "or AZURE_KINECT_32), got ",
-                                   v1::JointLayout_Name(in.layout()), " (", in.layout(), ")"));
+                                   LayoutName(in.layout())));
   }
   const int expected = JointCount(out->layout);
   if (in.joint_positions_size() != expected) {
@@ -135,6 +135,11 @@ bool FromProto(v1::JointLayout in, JointLayout* out) {
     case v1::AZURE_KINECT_32: *out = JointLayout::kAzureKinect32; return true;
     default: return false;
   }
+}
+
+std::string LayoutName(v1::JointLayout layout) {
+  if (!v1::JointLayout_IsValid(layout)) return absl::StrCat("unknown value ", layout);
+  return v1::JointLayout_Name(layout);
 }
 
 absl::Status CheckRequestOrder(bool session_open, uint64_t index,

@@ -33,5 +33,7 @@ absl::Status DecodeFrame(const aura::v1::SourceFrame& in, const SessionConfig* s
 
 // Maps the wire enum; false for JOINT_LAYOUT_UNSPECIFIED and unknown values.
 bool FromProto(aura::v1::JointLayout in, JointLayout* out);
+// For messages: the value's name, or "unknown value N" for a number the enum does not have.
+std::string LayoutName(aura::v1::JointLayout layout);
 
 }  // namespace aura::server

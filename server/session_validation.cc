@@ -21,9 +21,9 @@ absl::Status ResolveCharacter(const std::string& name, absl::string_view field,
   }
   *out = registry.Find(name);
   if (*out == nullptr) {
-    return absl::NotFoundError(absl::StrCat("session.", field, ": no character named \"", name,
-                                            "\" (ListCharacters gives the ", registry.size(),
-                                            " loaded)"));
+    return absl::NotFoundError(absl::StrCat("session.", field, ": no character named \"",
+                                            EchoName(name), "\" (ListCharacters gives the ",
+                                            registry.size(), " loaded)"));
   }
   return absl::OkStatus();
 }
@@ -36,6 +36,12 @@ absl::Status DecodeDescription(const v1::SourceSkeletonDescription& in, std::str
     return SessionError(field, "set exactly one of rest_joint_positions and bone_lengths_m");
   }
   if (lengths) {
+    if (in.layout() != v1::JOINT_LAYOUT_UNSPECIFIED && in.layout() != v1::CANONICAL_52) {
+      return SessionError(field + ".layout",
+                          absl::StrCat("bone_lengths_m are in canonical order; the layout must "
+                                       "be CANONICAL_52 or unset, not ",
+                                       LayoutName(in.layout())));
+    }
     if (in.bone_lengths_m_size() != kNumJoints) {
       return SessionError(field + ".bone_lengths_m",
                           absl::StrCat("has ", in.bone_lengths_m_size(), " values, expected ",
@@ -47,6 +53,10 @@ absl::Status DecodeDescription(const v1::SourceSkeletonDescription& in, std::str
       if (!std::isfinite(v) || v < 0 || v > 10) {
         return SessionError(absl::StrCat(field, ".bone_lengths_m[", j, "]"),
                             absl::StrCat(v, " m is not a bone length in [0, 10] m"));
+      }
+      if (j == 0 && v != 0) {
+        return SessionError(absl::StrCat(field, ".bone_lengths_m[0]"),
+                            absl::StrCat(v, " m given for the root, which ends no bone; send 0"));
       }
       l[j] = v;
     }
@@ -95,6 +105,13 @@ void DecodeWeight(bool has, double value, double* out) {
 }
 
 }  // namespace
+
+std::string EchoName(std::string_view name) {
+  if (name.size() <= kMaxEchoedNameBytes) return std::string(name);
+  size_t cut = kMaxEchoedNameBytes;
+  while (cut > 0 && (static_cast<unsigned char>(name[cut]) & 0xC0) == 0x80) --cut;
+  return std::string(name.substr(0, cut)) + "...";
+}
 
 absl::Status DecodeSession(const v1::SessionOpen& in, const CharacterRegistry& registry,
                            SessionConfig* config, StreamPolicy* policy) {

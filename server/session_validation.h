@@ -5,6 +5,9 @@
 // characters.
 #pragma once
 
+#include <string>
+#include <string_view>
+
 #include "absl/status/status.h"
 #include "aura/v1/retarget_service.pb.h"
 #include "server/character_registry.h"
@@ -23,7 +26,12 @@ inline constexpr int kDefaultQueueCapacity = 64;
 inline constexpr int kMaxQueueCapacity = 1024;
 inline constexpr size_t kMaxLabelBytes = 128;
 inline constexpr size_t kMaxNameBytes = 256;
+inline constexpr size_t kMaxEchoedNameBytes = 64;  // of a name quoted in an error message
 inline constexpr int kMaxGuardRounds = 4;  // SessionOpen.penetration_guard_rounds
+
+// A client's name as an error message quotes it: the first kMaxEchoedNameBytes (cut at a
+// UTF-8 character boundary), then "..." if it was longer.
+std::string EchoName(std::string_view name);
 
 absl::Status DecodeSession(const aura::v1::SessionOpen& in, const CharacterRegistry& registry,
                            SessionConfig* config, StreamPolicy* policy);

@@ -120,8 +120,11 @@ TEST(FrameValidation, RejectsPositionsWithoutLayout) {
   v1::SourceFrame f = KinectFrame(25);
   f.mutable_source_b()->set_layout(v1::JOINT_LAYOUT_UNSPECIFIED);
   ExpectInvalid(f, "source_b.layout: joint_positions need a layout");
+  ExpectInvalid(f, "got JOINT_LAYOUT_UNSPECIFIED");
   f.mutable_source_b()->set_layout(static_cast<v1::JointLayout>(99));
-  ExpectInvalid(f, "source_b.layout");
+  ExpectInvalid(f,
+                "source_b.layout: joint_positions need a layout (CANONICAL_52, KINECT_V2_25 "
+                "or AZURE_KINECT_32), got unknown value 99");
 }
 
 TEST(FrameValidation, RejectsNaNPosition) {

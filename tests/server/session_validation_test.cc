@@ -105,7 +105,8 @@ TEST(SessionValidation, SkeletonDescriptions) {
   v1::SourceSkeletonDescription* d = s.mutable_source_a()->mutable_skeleton();
   Expect(s, absl::StatusCode::kInvalidArgument,
          "session.source_a.skeleton: set exactly one of rest_joint_positions and bone_lengths_m");
-  for (int j = 0; j < 51; ++j) d->add_bone_lengths_m(0.1);
+  d->add_bone_lengths_m(0);  // the root's
+  for (int j = 1; j < 51; ++j) d->add_bone_lengths_m(0.1);
   Expect(s, absl::StatusCode::kInvalidArgument, "skeleton.bone_lengths_m: has 51 values");
   d->add_bone_lengths_m(-0.1);
   Expect(s, absl::StatusCode::kInvalidArgument, "skeleton.bone_lengths_m[51]: -0.1 m");
@@ -125,6 +126,27 @@ TEST(SessionValidation, SkeletonDescriptions) {
   d->set_layout(v1::AZURE_KINECT_32);
   d->mutable_rest_joint_positions(4)->set_z(std::nan(""));
   Expect(s, absl::StatusCode::kInvalidArgument, "skeleton.rest_joint_positions[4]: nan");
+}
+
+// The proto's contract for bone_lengths_m: canonical order (layout CANONICAL_52 or unset),
+// and the root, which ends no bone, has length 0.
+TEST(SessionValidation, BoneLengthsFollowTheCanonicalContract) {
+  v1::SessionOpen s = SessionRequest().session();
+  v1::SourceSkeletonDescription* d = s.mutable_source_b()->mutable_skeleton();
+  for (int j = 0; j < 52; ++j) d->add_bone_lengths_m(j == 0 ? 0 : 0.1);
+  ASSERT_TRUE(Decode(s).ok());
+  d->set_layout(v1::CANONICAL_52);
+  ASSERT_TRUE(Decode(s).ok());
+  d->set_bone_lengths_m(0, 0.5);
+  Expect(s, absl::StatusCode::kInvalidArgument,
+         "session.source_b.skeleton.bone_lengths_m[0]: 0.5 m given for the root");
+  d->set_bone_lengths_m(0, 0);
+  d->set_layout(v1::KINECT_V2_25);
+  Expect(s, absl::StatusCode::kInvalidArgument,
+         "session.source_b.skeleton.layout: bone_lengths_m are in canonical order; the layout "
+         "must be CANONICAL_52 or unset, not KINECT_V2_25");
+  d->set_layout(static_cast<v1::JointLayout>(99));
+  Expect(s, absl::StatusCode::kInvalidArgument, "not unknown value 99");
 }
 
 TEST(SessionValidation, LabelLength) {
