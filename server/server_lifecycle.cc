@@ -128,7 +128,6 @@ void AuraServer::Housekeep() {
     }
     if (options_.stats_interval_s > 0 && now >= next_stats) {
       next_stats = now + std::chrono::duration_cast<Clock::duration>(period);
-      stats_.EndPeriod();
       const StatsSnapshot st = stats_.Snapshot();
       spdlog::info("stats: {} streams open ({} total, {} rejected), {:.1f} frames/s, solve p50 "
                    "{:.0f} us p99 {:.0f} us, {} frames processed, {} dropped",

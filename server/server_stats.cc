@@ -7,24 +7,17 @@
 
 namespace aura::server {
 
-ServerStats::ServerStats() : start_(Clock::now()), period_start_(start_) {}
+ServerStats::ServerStats(std::chrono::milliseconds rate_window)
+    : start_(Clock::now()), rate_window_(rate_window) {}
 
 void ServerStats::FrameProcessed(double solve_us) {
   ++frames_processed_;
+  const Clock::time_point now = Clock::now();
   std::lock_guard lock(mu_);
   solve_us_[solve_next_] = static_cast<float>(solve_us);
+  done_at_[solve_next_] = now;
   solve_next_ = (solve_next_ + 1) % kWindow;
   solve_count_ = std::min(solve_count_ + 1, kWindow);
-}
-
-void ServerStats::EndPeriod() {
-  const Clock::time_point now = Clock::now();
-  const uint64_t frames = frames_processed_.load();
-  std::lock_guard lock(mu_);
-  const double dt = std::chrono::duration<double>(now - period_start_).count();
-  if (dt > 0) last_period_fps_ = static_cast<double>(frames - period_start_frames_) / dt;
-  period_start_ = now;
-  period_start_frames_ = frames;
 }
 
 StatsSnapshot ServerStats::Snapshot() const {
@@ -42,11 +35,14 @@ StatsSnapshot ServerStats::Snapshot() const {
   {
     std::lock_guard lock(mu_);
     window.assign(solve_us_.begin(), solve_us_.begin() + solve_count_);
-    if (last_period_fps_ >= 0) {
-      s.frames_per_second = last_period_fps_;
-    } else if (s.uptime_s > 0) {
-      s.frames_per_second = static_cast<double>(s.frames_processed) / s.uptime_s;
+    const Clock::time_point window_start = now - rate_window_;
+    int recent = 0;
+    for (int i = 0; i < solve_count_; ++i) recent += done_at_[i] >= window_start ? 1 : 0;
+    double span_s = std::min(std::chrono::duration<double>(rate_window_).count(), s.uptime_s);
+    if (recent == kWindow) {  // the ring holds less than the window: use its own span
+      span_s = std::chrono::duration<double>(now - done_at_[solve_next_]).count();
     }
+    if (span_s > 0) s.frames_per_second = recent / span_s;
   }
   // On the copy, off the hot path (percentile.h: a partial selection, O(n)).
   s.solve_p50_us = Percentile(window, 0.50);
