@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "server/frame_validation.h"
 #include "server/proto_convert.h"
@@ -20,24 +21,17 @@ RetargetReactor::RetargetReactor(const StreamEnv& env, grpc::CallbackServerConte
     : env_(env), context_(context), peer_(context->peer()) {
   // Refusals finish before the first read: the client learns nothing but the status.
   if (grpc::Status auth = env_.auth->Check(context_->client_metadata()); !auth.ok()) {
-    env_.stats->StreamRejected();
-    spdlog::warn("stream from {}: {}", peer_, auth.error_message());
-    finished_ = true;
-    Finish(auth);
+    Reject(auth);
     return;
   }
   switch (env_.streams->Add(this)) {
     case StreamRegistry::AddResult::kFull:
-      env_.stats->StreamRejected();
-      finished_ = true;
-      Finish({grpc::StatusCode::RESOURCE_EXHAUSTED,
+      Reject({grpc::StatusCode::RESOURCE_EXHAUSTED,
               absl::StrCat("the server's limit of ", env_.streams->max_streams(),
                            " concurrent streams is reached; retry later")});
       return;
     case StreamRegistry::AddResult::kShuttingDown:
-      env_.stats->StreamRejected();
-      finished_ = true;
-      Finish({grpc::StatusCode::UNAVAILABLE, "the server is shutting down"});
+      Reject({grpc::StatusCode::UNAVAILABLE, "the server is shutting down"});
       return;
     case StreamRegistry::AddResult::kAdded:
       break;
@@ -50,6 +44,15 @@ RetargetReactor::RetargetReactor(const StreamEnv& env, grpc::CallbackServerConte
     actions = NextActionsLocked();
   }
   Run(actions);
+}
+
+void RetargetReactor::Reject(grpc::Status status) {
+  env_.stats->StreamRejected();
+  spdlog::warn("stream from {} rejected: {}: {}", peer_,
+               absl::StatusCodeToString(static_cast<absl::StatusCode>(status.error_code())),
+               status.error_message());
+  finished_ = true;
+  Finish(std::move(status));
 }
 
 void RetargetReactor::Unref() {
@@ -87,9 +90,9 @@ RetargetReactor::Actions RetargetReactor::NextActionsLocked() {
     writing_ = true;
     a.write = &outbox_[out_head_];
   }
-  // The client closed its side and every accepted frame is answered: a clean end.
+  // No more requests and every accepted frame is answered: OK after the client's half-close.
   if (!status_ && read_done_ && !working_ && pending_.empty() && out_count_ == 0) {
-    status_ = grpc::Status::OK;
+    status_ = end_of_requests_;
   }
   if (status_ && !working_ && !writing_ && out_count_ == 0) {
     finished_ = true;
@@ -101,7 +104,7 @@ RetargetReactor::Actions RetargetReactor::NextActionsLocked() {
 }
 
 void RetargetReactor::Run(const Actions& a) {
-  if (a.read) StartRead(&request_);
+  if (a.read) StartRead(&request_bytes_);
   if (a.write != nullptr) StartWrite(a.write);
   if (a.submit) {
     Ref();  // the task's own reference
@@ -172,7 +175,16 @@ void RetargetReactor::OnReadDone(bool ok) {
         EndLocked({grpc::StatusCode::CANCELLED, "cancelled (client cancel or deadline)"}, true);
       }
     } else if (!status_) {
-      HandleRequestLocked();
+      if (grpc::SerializationTraits<v1::RetargetRequest>::Deserialize(&request_bytes_, &request_)
+              .ok()) {
+        HandleRequestLocked();
+      } else {
+        // Like a half-close, but the stream then ends with this error.
+        read_done_ = true;
+        end_of_requests_ = {
+            grpc::StatusCode::INVALID_ARGUMENT,
+            absl::StrCat("request ", requests_++, ": not a parseable aura.v1.RetargetRequest")};
+      }
     }
     actions = NextActionsLocked();
   }
@@ -273,8 +285,7 @@ void RetargetReactor::WorkerStep() {
     if (open && engine_ != nullptr) engine_open_ = true;
     if (failure) EndLocked(*failure, true);
     if (outcome == FrameOutcome::kOk && out_count_ < kOutboxSlots) {
-      v1::RetargetResponse& r = outbox_[(out_head_ + out_count_) % kOutboxSlots];
-      ++out_count_;
+      v1::RetargetResponse& r = response_;
       r.set_frame_number(current_.frame_number);
       r.set_capture_time_us(current_.capture_time_us);
       PoseToProto(result_.targets[0], r.mutable_target_a());
@@ -286,6 +297,13 @@ void RetargetReactor::WorkerStep() {
       d->set_guarded_vertices(static_cast<uint32_t>(result_.diagnostics.guarded_vertices));
       d->set_solve_time_us(static_cast<uint32_t>(solve_us));
       d->set_frames_dropped(pending_.dropped());
+      // A few kilobytes, bounded by the joint count. The slot still holds the bytes of its
+      // last write, which the writer requires gone.
+      grpc::ByteBuffer& slot = outbox_[(out_head_ + out_count_) % kOutboxSlots];
+      slot.Clear();
+      bool own_buffer = false;
+      grpc::SerializationTraits<v1::RetargetResponse>::Serialize(r, &slot, &own_buffer);
+      ++out_count_;
       ++frames_answered_;
       env_.stats->FrameProcessed(solve_us);
     }

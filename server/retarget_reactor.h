@@ -1,5 +1,10 @@
 // One Retarget stream: a gRPC callback bidi reactor (STYLE.md, streaming service).
 //
+// The method is registered raw (bytes in, bytes out) and the reactor parses each request
+// itself: with typed messages gRPC reports a request that does not parse exactly like the
+// client's half-close (a failed read), and the stream would end OK. Here it ends with
+// INVALID_ARGUMENT naming the request, after the frames accepted before it are answered.
+//
 // Reactions only decode, validate and hand over; every engine call (Open, Process) runs on
 // the WorkerPool. One read and one write are in flight at most, and at most one worker task
 // per stream, so the engine object is never used concurrently. All decisions are taken
@@ -7,7 +12,8 @@
 // Finish) and task submission are made after unlocking, so a reaction on another thread can
 // never deadlock against us.
 //
-// Ending: a terminal status (error, client half-close after the last answer, cancellation,
+// Ending: a terminal status (error, client half-close or unparseable request after the last
+// answer, cancellation,
 // idle timeout, shutdown) is recorded once in status_; Finish is called when no worker task
 // and no write are outstanding, after the answers already computed are written. Cancellation
 // also fires the engine's stop token and forgets waiting frames.
@@ -47,9 +53,8 @@ struct StreamEnv {
   const BearerAuth* auth = nullptr;
 };
 
-class RetargetReactor final
-    : public grpc::ServerBidiReactor<aura::v1::RetargetRequest, aura::v1::RetargetResponse>,
-      public LiveStream {
+class RetargetReactor final : public grpc::ServerBidiReactor<grpc::ByteBuffer, grpc::ByteBuffer>,
+                              public LiveStream {
  public:
   RetargetReactor(const StreamEnv& env, grpc::CallbackServerContext* context);
 
@@ -72,7 +77,7 @@ class RetargetReactor final
 
   struct Actions {
     bool read = false;
-    const aura::v1::RetargetResponse* write = nullptr;
+    const grpc::ByteBuffer* write = nullptr;
     bool submit = false;
     std::optional<grpc::Status> finish;
   };
@@ -84,6 +89,8 @@ class RetargetReactor final
   // Records the terminal status (first one wins); stop_work also cancels the engine and
   // forgets waiting frames.
   void EndLocked(grpc::Status status, bool stop_work);
+  // Refuses the stream before its first read: counted, logged, finished.
+  void Reject(grpc::Status status);
   void LogEndLocked(const grpc::Status& status) const;
   void WorkerStep();  // on the pool: open the engine or solve one frame
 
@@ -94,10 +101,13 @@ class RetargetReactor final
   std::string peer_;
 
   std::mutex mu_;
-  aura::v1::RetargetRequest request_;  // target of the one read in flight
+  grpc::ByteBuffer request_bytes_;     // target of the one read in flight
+  aura::v1::RetargetRequest request_;  // request_bytes_ parsed
   uint64_t requests_ = 0;
   bool reading_ = false;
-  bool read_done_ = false;  // the client half-closed (or the call ended)
+  bool read_done_ = false;  // no more requests: half-close, unparseable request, call ended
+  // How the stream ends once read_done_ and every accepted frame is answered.
+  grpc::Status end_of_requests_ = grpc::Status::OK;
   Clock::time_point waiting_since_;  // when the read in flight was issued
 
   bool session_received_ = false;
@@ -115,7 +125,8 @@ class RetargetReactor final
   FrameResult result_;                             // likewise
   std::stop_source stop_;
 
-  std::array<aura::v1::RetargetResponse, kOutboxSlots> outbox_;  // recycled ring
+  aura::v1::RetargetResponse response_;  // scratch of the worker, serialized into outbox_
+  std::array<grpc::ByteBuffer, kOutboxSlots> outbox_;  // serialized answers, a ring
   int out_head_ = 0;
   int out_count_ = 0;
   bool writing_ = false;

@@ -2,6 +2,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "server/proto_convert.h"
+#include "server/session_validation.h"
 
 namespace aura::server {
 namespace {
@@ -36,7 +37,7 @@ grpc::ServerUnaryReactor* RetargeterService::GetCharacter(grpc::CallbackServerCo
   CharacterModelPtr model = env_.registry->Find(request->name());
   if (model == nullptr) {
     return Answer(context, {grpc::StatusCode::NOT_FOUND,
-                            absl::StrCat("name: no character named \"", request->name().substr(0, 256),
+                            absl::StrCat("name: no character named \"", EchoName(request->name()),
                                          "\" (ListCharacters gives the ", env_.registry->size(),
                                          " loaded)")});
   }
@@ -65,7 +66,7 @@ grpc::ServerUnaryReactor* RetargeterService::GetStats(grpc::CallbackServerContex
   return Answer(context, grpc::Status::OK);
 }
 
-grpc::ServerBidiReactor<v1::RetargetRequest, v1::RetargetResponse>* RetargeterService::Retarget(
+grpc::ServerBidiReactor<grpc::ByteBuffer, grpc::ByteBuffer>* RetargeterService::Retarget(
     grpc::CallbackServerContext* context) {
   return new RetargetReactor(env_, context);
 }

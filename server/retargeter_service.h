@@ -1,5 +1,6 @@
 // The aura.v1.Retargeter service on gRPC's callback API. Unary calls answer inline (they
-// only copy immutable data); Retarget makes one RetargetReactor per stream. The server that
+// only copy immutable data); Retarget, registered raw (its reactor parses the requests, see
+// retarget_reactor.h), makes one RetargetReactor per stream. The server that
 // hosts it is server_lifecycle.h.
 #pragma once
 
@@ -10,7 +11,13 @@
 
 namespace aura::server {
 
-class RetargeterService final : public aura::v1::Retargeter::CallbackService {
+// Retargeter::CallbackService with Retarget raw.
+using RetargeterCallbackBase = aura::v1::Retargeter::WithCallbackMethod_ListCharacters<
+    aura::v1::Retargeter::WithCallbackMethod_GetCharacter<
+        aura::v1::Retargeter::WithRawCallbackMethod_Retarget<
+            aura::v1::Retargeter::WithCallbackMethod_GetStats<aura::v1::Retargeter::Service>>>>;
+
+class RetargeterService final : public RetargeterCallbackBase {
  public:
   explicit RetargeterService(StreamEnv env) : env_(std::move(env)) {}
 
@@ -23,7 +30,7 @@ class RetargeterService final : public aura::v1::Retargeter::CallbackService {
   grpc::ServerUnaryReactor* GetStats(grpc::CallbackServerContext* context,
                                      const aura::v1::GetStatsRequest* request,
                                      aura::v1::ServerStats* response) override;
-  grpc::ServerBidiReactor<aura::v1::RetargetRequest, aura::v1::RetargetResponse>* Retarget(
+  grpc::ServerBidiReactor<grpc::ByteBuffer, grpc::ByteBuffer>* Retarget(
       grpc::CallbackServerContext* context) override;
 
  private:

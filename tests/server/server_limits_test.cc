@@ -106,6 +106,36 @@ TEST(ServerLimits, StreamsBeyondTheMaximumAreResourceExhausted) {
   EXPECT_EQ(server.server().stats().Snapshot().streams_rejected, 1u);
 }
 
+TEST(ServerLimits, RejectedStreamIsLoggedWithReasonCodeAndPeer) {
+  LogCapture log;
+  {
+    ServerOptions options = TestOptions();
+    options.max_streams = 1;
+    TestServer server(options);
+    auto stub = server.Stub();
+    auto ctx = Context();
+    auto open = stub->Retarget(ctx.get());
+    ASSERT_TRUE(open->Write(SessionRequest()));
+    ASSERT_TRUE(open->Write(FrameRequest(0)));
+    v1::RetargetResponse r;
+    ASSERT_TRUE(open->Read(&r));  // the stream is really open
+    auto ctx2 = Context();
+    auto refused = stub->Retarget(ctx2.get());
+    refused->Write(SessionRequest());
+    EXPECT_FALSE(refused->Read(&r));
+    EXPECT_EQ(refused->Finish().error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);
+    open->WritesDone();
+    EXPECT_TRUE(open->Finish().ok());
+  }
+  const std::string text = log.text();
+  const size_t line = text.find("rejected");
+  ASSERT_NE(line, std::string::npos) << text;
+  const std::string rejected = text.substr(line, text.find('\n', line) - line);
+  EXPECT_NE(rejected.find("RESOURCE_EXHAUSTED"), std::string::npos) << rejected;
+  EXPECT_NE(rejected.find("limit of 1 concurrent streams"), std::string::npos) << rejected;
+  EXPECT_NE(text.find("stream from ipv4:127.0.0.1:"), std::string::npos) << text;
+}
+
 TEST(ServerLimits, OversizedMessageIsRefused) {
   ServerOptions options = TestOptions();
   options.max_message_bytes = 8192;

@@ -91,6 +91,82 @@ TEST(ServerProtocol, BadFrameEndsTheStreamNamingTheField) {
   for (const auto& r : responses) EXPECT_EQ(r.frame_number(), 11u);
 }
 
+// Sends each of `messages` as raw bytes on a Retarget call, half-closes, and counts the
+// answers; returns the final status.
+grpc::Status RunRawStream(const std::shared_ptr<grpc::Channel>& channel,
+                          const std::vector<std::string>& messages, int* responses) {
+  grpc::GenericStub generic(channel);
+  grpc::CompletionQueue cq;
+  auto ctx = Context();
+  auto call = generic.PrepareCall(ctx.get(), "/aura.v1.Retargeter/Retarget", &cq);
+  void* tag;
+  bool ok;
+  call->StartCall(nullptr);
+  cq.Next(&tag, &ok);
+  for (const std::string& m : messages) {
+    grpc::Slice slice(m.data(), m.size());
+    grpc::ByteBuffer buffer(&slice, 1);
+    call->Write(buffer, nullptr);
+    if (!cq.Next(&tag, &ok) || !ok) break;
+  }
+  call->WritesDone(nullptr);
+  cq.Next(&tag, &ok);
+  *responses = 0;
+  for (;;) {
+    grpc::ByteBuffer response;
+    call->Read(&response, nullptr);
+    if (!cq.Next(&tag, &ok) || !ok) break;
+    ++*responses;
+  }
+  grpc::Status status;
+  call->Finish(&status, nullptr);
+  cq.Next(&tag, &ok);
+  cq.Shutdown();
+  while (cq.Next(&tag, &ok)) {
+  }
+  return status;
+}
+
+// A length-delimited field 1 (`session`) that claims more bytes than follow.
+const std::string kGarbage("\x0a\xff\xff\x03\x01", 5);
+
+TEST(ServerProtocol, UnparseableRequestIsInvalidArgumentNamingIt) {
+  TestServer server;
+  int responses = -1;
+  grpc::Status s = RunRawStream(server.Channel(), {kGarbage}, &responses);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << s.error_message();
+  EXPECT_EQ(s.error_message(), "request 0: not a parseable aura.v1.RetargetRequest");
+  EXPECT_EQ(responses, 0);
+}
+
+TEST(ServerProtocol, UnparseableRequestEndsTheStreamAfterTheFramesBeforeIt) {
+  TestServer server(TestOptions(), std::chrono::milliseconds(20));
+  std::vector<std::string> messages = {
+      SessionRequest("alice", "bob", v1::QUEUE).SerializeAsString(),
+      FrameRequest(0).SerializeAsString(),
+      FrameRequest(1).SerializeAsString(),
+      kGarbage,
+      FrameRequest(2).SerializeAsString(),
+      FrameRequest(3).SerializeAsString()};
+  int responses = -1;
+  grpc::Status s = RunRawStream(server.Channel(), messages, &responses);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << s.error_message();
+  EXPECT_EQ(s.error_message(), "request 3: not a parseable aura.v1.RetargetRequest");
+  EXPECT_EQ(responses, 2);  // frames 0 and 1, accepted before it; none after it
+}
+
+TEST(ServerProtocol, LongUnknownCharacterNameIsNotEchoedWhole) {
+  TestServer server;
+  v1::GetCharacterRequest get;
+  get.set_name(std::string(100000, 'x'));
+  v1::Character c;
+  grpc::Status s = server.Stub()->GetCharacter(Context().get(), get, &c);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::NOT_FOUND);
+  EXPECT_NE(s.error_message().find("\"" + std::string(64, 'x') + "...\""), std::string::npos)
+      << s.error_message();
+  EXPECT_LT(s.error_message().size(), 200u) << s.error_message();
+}
+
 TEST(ServerProtocol, ListAndGetCharacters) {
   TestServer server;
   auto stub = server.Stub();
@@ -132,62 +208,21 @@ TEST(ServerProtocol, GetStatsCountsStreamsAndFrames) {
   EXPECT_GT(stats.solve_p99_us(), 0);
 }
 
-// grpc.health.v1 is not shipped as a generated stub by Debian: call it generically.
-// HealthCheckRequest{service=""} is the empty message; the reply is field 1 (status), with
-// SERVING = 1, i.e. the bytes 08 01.
+// grpc.health.v1 is not shipped as a generated stub by Debian: test_server.h calls it
+// generically.
 TEST(ServerProtocol, HealthServiceAnswersServing) {
   TestServer server;
-  grpc::GenericStub generic(server.Channel());
-  grpc::ByteBuffer request, response;
-  grpc::Slice empty("");
-  request = grpc::ByteBuffer(&empty, 1);
-  auto ctx = Context();
-  std::promise<grpc::Status> done;
-  generic.UnaryCall(ctx.get(), "/grpc.health.v1.Health/Check", grpc::StubOptions(), &request,
-                    &response, [&](grpc::Status s) { done.set_value(s); });
-  grpc::Status s = done.get_future().get();
-  ASSERT_TRUE(s.ok()) << s.error_message();
-  std::vector<grpc::Slice> slices;
-  ASSERT_TRUE(response.Dump(&slices).ok());
-  std::string bytes;
-  for (const auto& sl : slices) bytes.append(reinterpret_cast<const char*>(sl.begin()), sl.size());
-  EXPECT_EQ(bytes, std::string("\x08\x01", 2));
+  grpc::Status s = HealthCheck(server.Channel());
+  EXPECT_TRUE(s.ok()) << s.error_message();
 }
 
-// Server reflection v1alpha, ServerReflectionRequest{list_services: ""} (field 7): the
-// answer lists our service by name.
+// Server reflection without a token configured: the answer lists our service by name.
 TEST(ServerProtocol, ReflectionListsTheService) {
   TestServer server;
-  grpc::GenericStub generic(server.Channel());
-  grpc::CompletionQueue cq;
-  auto ctx = Context();
-  auto call = generic.PrepareCall(
-      ctx.get(), "/grpc.reflection.v1alpha.ServerReflection/ServerReflectionInfo", &cq);
-  void* tag;
-  bool ok;
-  call->StartCall(reinterpret_cast<void*>(1));
-  ASSERT_TRUE(cq.Next(&tag, &ok) && ok);
-  grpc::Slice list("\x3a\x00", 2);
-  grpc::ByteBuffer request(&list, 1);
-  call->Write(request, reinterpret_cast<void*>(2));
-  ASSERT_TRUE(cq.Next(&tag, &ok) && ok);
-  grpc::ByteBuffer response;
-  call->Read(&response, reinterpret_cast<void*>(3));
-  ASSERT_TRUE(cq.Next(&tag, &ok) && ok);
-  std::vector<grpc::Slice> slices;
-  ASSERT_TRUE(response.Dump(&slices).ok());
-  std::string bytes;
-  for (const auto& sl : slices) bytes.append(reinterpret_cast<const char*>(sl.begin()), sl.size());
-  EXPECT_NE(bytes.find("aura.v1.Retargeter"), std::string::npos);
-  call->WritesDone(reinterpret_cast<void*>(4));
-  ASSERT_TRUE(cq.Next(&tag, &ok));
-  grpc::Status status;
-  call->Finish(&status, reinterpret_cast<void*>(5));
-  ASSERT_TRUE(cq.Next(&tag, &ok));
+  std::string answer;
+  grpc::Status status = ListServicesByReflection(server.Channel(), "", &answer);
   EXPECT_TRUE(status.ok()) << status.error_message();
-  cq.Shutdown();
-  while (cq.Next(&tag, &ok)) {
-  }
+  EXPECT_NE(answer.find("aura.v1.Retargeter"), std::string::npos);
 }
 
 }  // namespace

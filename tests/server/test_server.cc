@@ -1,6 +1,14 @@
 #include "tests/server/test_server.h"
 
+#include <unistd.h>
+
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <future>
+
+#include <grpcpp/generic/generic_stub.h>
+#include <spdlog/sinks/ostream_sink.h>
 
 namespace aura::server::testing {
 
@@ -83,6 +91,81 @@ std::unique_ptr<grpc::ClientContext> Context(std::chrono::milliseconds deadline,
   ctx->set_deadline(std::chrono::system_clock::now() + deadline);
   if (!token.empty()) ctx->AddMetadata("authorization", "Bearer " + token);
   return ctx;
+}
+
+grpc::Status ListServicesByReflection(const std::shared_ptr<grpc::Channel>& channel,
+                                      const std::string& token, std::string* answer) {
+  answer->clear();
+  grpc::GenericStub generic(channel);
+  grpc::CompletionQueue cq;
+  auto ctx = Context(std::chrono::seconds(10), token);
+  auto call = generic.PrepareCall(
+      ctx.get(), "/grpc.reflection.v1alpha.ServerReflection/ServerReflectionInfo", &cq);
+  void* tag;
+  bool ok;
+  call->StartCall(reinterpret_cast<void*>(1));
+  cq.Next(&tag, &ok);
+  grpc::Slice list("\x3a\x00", 2);
+  grpc::ByteBuffer request(&list, 1);
+  call->Write(request, reinterpret_cast<void*>(2));
+  cq.Next(&tag, &ok);
+  grpc::ByteBuffer response;
+  call->Read(&response, reinterpret_cast<void*>(3));
+  cq.Next(&tag, &ok);
+  std::string bytes;
+  if (ok) {
+    std::vector<grpc::Slice> slices;
+    if (response.Dump(&slices).ok()) {
+      for (const auto& sl : slices) {
+        bytes.append(reinterpret_cast<const char*>(sl.begin()), sl.size());
+      }
+    }
+  }
+  call->WritesDone(reinterpret_cast<void*>(4));
+  cq.Next(&tag, &ok);
+  grpc::Status status;
+  call->Finish(&status, reinterpret_cast<void*>(5));
+  cq.Next(&tag, &ok);
+  cq.Shutdown();
+  while (cq.Next(&tag, &ok)) {
+  }
+  if (status.ok()) *answer = std::move(bytes);
+  return status;
+}
+
+grpc::Status HealthCheck(const std::shared_ptr<grpc::Channel>& channel) {
+  grpc::GenericStub generic(channel);
+  grpc::Slice empty("");
+  grpc::ByteBuffer request(&empty, 1), response;
+  auto ctx = Context(std::chrono::seconds(10));
+  std::promise<grpc::Status> done;
+  generic.UnaryCall(ctx.get(), "/grpc.health.v1.Health/Check", grpc::StubOptions(), &request,
+                    &response, [&](grpc::Status s) { done.set_value(s); });
+  grpc::Status s = done.get_future().get();
+  if (!s.ok()) return s;
+  std::vector<grpc::Slice> slices;
+  if (!response.Dump(&slices).ok()) return {grpc::StatusCode::INTERNAL, "undumpable answer"};
+  std::string bytes;
+  for (const auto& sl : slices) bytes.append(reinterpret_cast<const char*>(sl.begin()), sl.size());
+  // HealthCheckResponse{status: SERVING}: field 1, value 1.
+  if (bytes != std::string("\x08\x01", 2)) return {grpc::StatusCode::UNKNOWN, "not SERVING"};
+  return grpc::Status::OK;
+}
+
+LogCapture::LogCapture() : previous_(spdlog::default_logger()) {
+  auto sink = std::make_shared<spdlog::sinks::ostream_sink_mt>(out_, /*force_flush=*/true);
+  spdlog::set_default_logger(std::make_shared<spdlog::logger>("capture", std::move(sink)));
+}
+
+LogCapture::~LogCapture() { spdlog::set_default_logger(previous_); }
+
+std::string WriteTokenFile(const std::string& contents) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() /
+       ("aura_token_" + std::to_string(::getpid()) + "_" + std::to_string(std::rand())))
+          .string();
+  std::ofstream(path) << contents;
+  return path;
 }
 
 }  // namespace aura::server::testing

@@ -7,6 +7,8 @@
 #include <string>
 
 #include <grpcpp/grpcpp.h>
+#include <spdlog/spdlog.h>
+#include <sstream>
 
 #include "aura/v1/retarget_service.grpc.pb.h"
 #include "server/server_lifecycle.h"
@@ -50,5 +52,31 @@ aura::v1::SourceFrame ValidFrame(uint64_t frame_number);
 std::unique_ptr<grpc::ClientContext> Context(
     std::chrono::milliseconds deadline = std::chrono::seconds(20),
     const std::string& token = "");
+
+// Server reflection v1alpha, ServerReflectionRequest{list_services: ""} (field 7), called
+// generically (Debian ships no reflection stubs): the status, and the answer's bytes in
+// `answer` (empty unless OK).
+grpc::Status ListServicesByReflection(const std::shared_ptr<grpc::Channel>& channel,
+                                      const std::string& token, std::string* answer);
+
+// grpc.health.v1.Health/Check for the whole server, without a token; OK when it answers
+// SERVING.
+grpc::Status HealthCheck(const std::shared_ptr<grpc::Channel>& channel);
+
+// Sends the default logger's lines to a string for as long as it lives. Read text() only
+// once the server that logs is gone (or quiet): the sink's lock does not cover the string.
+class LogCapture {
+ public:
+  LogCapture();
+  ~LogCapture();
+  std::string text() const { return out_.str(); }
+
+ private:
+  std::ostringstream out_;
+  std::shared_ptr<spdlog::logger> previous_;
+};
+
+// A token file in the temporary directory holding `contents`; the caller removes it.
+std::string WriteTokenFile(const std::string& contents);
 
 }  // namespace aura::server::testing
