@@ -150,12 +150,12 @@ void AuraServer::Shutdown() {
                options_.shutdown_grace_s);
   if (server_ != nullptr) server_->GetHealthCheckService()->SetServingStatus(false);
   streams_.BeginShutdown();
-  if (server_ != nullptr) {
-    // Returns when every call has ended, or cancels the rest at the deadline.
-    server_->Shutdown(std::chrono::system_clock::now() +
-                      std::chrono::duration_cast<std::chrono::system_clock::duration>(
-                          std::chrono::duration<double>(options_.shutdown_grace_s)));
-  }
+  // The grace is for open streams only. gRPC's own graceful shutdown would also wait, to the
+  // deadline, for every client connection to close, idle ones included; so wait for the
+  // streams here and then end whatever is left at once.
+  streams_.WaitUntilEmpty(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                      std::chrono::duration<double>(options_.shutdown_grace_s)));
+  if (server_ != nullptr) server_->Shutdown(std::chrono::system_clock::now());
   {
     std::lock_guard lock(mu_);
     stopping_ = true;

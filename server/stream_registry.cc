@@ -15,6 +15,12 @@ StreamRegistry::AddResult StreamRegistry::Add(LiveStream* stream) {
 void StreamRegistry::Remove(LiveStream* stream) {
   std::lock_guard lock(mu_);
   streams_.erase(stream);
+  if (streams_.empty()) emptied_.notify_all();
+}
+
+void StreamRegistry::WaitUntilEmpty(std::chrono::steady_clock::time_point deadline) {
+  std::unique_lock lock(mu_);
+  emptied_.wait_until(lock, deadline, [this] { return streams_.empty(); });
 }
 
 int StreamRegistry::size() const {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <chrono>
+#include <condition_variable>
 #include <functional>
 #include <mutex>
 #include <unordered_set>
@@ -41,10 +42,13 @@ class StreamRegistry {
   void ForEach(const std::function<void(LiveStream&)>& fn);
   // Refuses new streams from now on and asks every open one to wind down.
   void BeginShutdown();
+  // Blocks until no stream is open or `deadline` passes.
+  void WaitUntilEmpty(std::chrono::steady_clock::time_point deadline);
 
  private:
   const int max_streams_;
   mutable std::mutex mu_;
+  std::condition_variable emptied_;
   std::unordered_set<LiveStream*> streams_;
   bool shutting_down_ = false;
 };

@@ -2,6 +2,10 @@
 // graceful (the current frame is answered) and bounded.
 #include <gtest/gtest.h>
 
+#include <arpa/inet.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <thread>
 
 #include "tests/server/test_server.h"
@@ -97,6 +101,30 @@ TEST(ServerLifecycle, ShutdownCancelsStreamsThatOutliveTheGrace) {
   }
   EXPECT_FALSE(stream->Finish().ok());
   EXPECT_EQ(server.counters().cancelled, 1);
+}
+
+// A client connection that stays open and idle (an HTTP/2 peer that sent its preface and
+// then nothing, and does not close on GOAWAY) holds no stream: shutdown has nothing to wait for.
+TEST(ServerLifecycle, ShutdownWithAnIdleConnectionIsImmediate) {
+  ServerOptions options = TestOptions();
+  options.shutdown_grace_s = 3;
+  TestServer server(options);
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  ASSERT_GE(fd, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(static_cast<uint16_t>(server.port()));
+  ::inet_pton(AF_INET, "127.0.0.1", &address.sin_addr);
+  ASSERT_EQ(::connect(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address), 0);
+  // The client preface and an empty SETTINGS frame.
+  const std::string hello =
+      std::string("PRI * HTTP/2.0\r\n\r\nSM\r\n\r\n") + std::string("\0\0\0\x04\0\0\0\0\0", 9);
+  ASSERT_EQ(::write(fd, hello.data(), hello.size()), static_cast<ssize_t>(hello.size()));
+  std::this_thread::sleep_for(100ms);
+  const auto start = std::chrono::steady_clock::now();
+  server.server().Shutdown();
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 500ms);
+  ::close(fd);
 }
 
 }  // namespace
