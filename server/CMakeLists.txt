@@ -1,5 +1,7 @@
 # The streaming service: aura_server (library: validation, reactor, service, registry) and the
-# aura-server program. gRPC and its reflection library are linked here only.
+# aura-server program. gRPC and its reflection library, and OpenSSL (a TLS key pair is checked
+# at start), are linked here only.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 aura_library(aura_server
   SOURCES retarget_engine.cc character_registry.cc character_registry_loading.cc builtin_cast.cc
           frame_validation.cc session_validation.cc pending_frames.cc server_stats.cc
@@ -7,7 +9,7 @@ aura_library(aura_server
           retargeter_service.cc server_lifecycle.cc aura_retarget_engine.cc
   DEPS aura_service_proto aura_retarget aura_percentile aura_character aura_body aura_asset aura_skeleton
        ${AURA_GRPCPP_REFLECTION} PkgConfig::GRPCPP TBB::tbb spdlog::spdlog absl::status
-       absl::statusor absl::strings absl::str_format)
+       absl::statusor absl::strings absl::str_format OpenSSL::Crypto)
 
 aura_executable(aura-server
   SOURCES main.cc

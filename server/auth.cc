@@ -3,6 +3,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <grpc/grpc.h>
+
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
 
@@ -12,33 +14,48 @@ namespace {
 constexpr std::string_view kHeader = "authorization";
 constexpr std::string_view kBearer = "Bearer ";
 constexpr std::string_view kHealthPrefix = "/grpc.health.v1.Health/";
+constexpr std::string_view kRetargeterPrefix = "/aura.v1.Retargeter/";
 
-class TokenProcessor final : public grpc::AuthMetadataProcessor {
+// Calls the handlers check themselves (they count and log refusals), or that need no token.
+bool GuardedByHandlersOrOpen(std::string_view method) {
+  return method.starts_with(kHealthPrefix) || method.starts_with(kRetargeterPrefix);
+}
+
+// Refuses the call as soon as its metadata arrives, before the handler sees a message:
+// cancelling with a status sends that status to the client as the call's end.
+class TokenInterceptor final : public grpc::experimental::Interceptor {
  public:
-  explicit TokenProcessor(BearerAuth auth) : auth_(std::move(auth)) {}
-  // A string comparison: no reason to hop to gRPC's blocking-processor thread.
-  bool IsBlocking() const override { return false; }
+  TokenInterceptor(const BearerAuth& auth, grpc::experimental::ServerRpcInfo* info)
+      : auth_(auth), info_(info) {}
 
-  grpc::Status Process(const InputMetadata& metadata, grpc::AuthContext*,
-                       OutputMetadata* consumed, OutputMetadata*) override {
-    auto path = metadata.find(":path");
-    if (path != metadata.end() &&
-        std::string_view(path->second.data(), path->second.size()).starts_with(kHealthPrefix)) {
-      return grpc::Status::OK;
+  void Intercept(grpc::experimental::InterceptorBatchMethods* methods) override {
+    using grpc::experimental::InterceptionHookPoints;
+    if (methods->QueryInterceptionHookPoint(InterceptionHookPoints::POST_RECV_INITIAL_METADATA)) {
+      if (grpc::Status s = auth_.Check(*methods->GetRecvInitialMetadata()); !s.ok()) {
+        grpc_call_cancel_with_status(info_->server_context()->c_call(),
+                                     static_cast<grpc_status_code>(s.error_code()),
+                                     s.error_message().c_str(), nullptr);
+      }
     }
-    auto it = metadata.find(grpc::string_ref(kHeader.data(), kHeader.size()));
-    if (it == metadata.end()) {
-      return {grpc::StatusCode::UNAUTHENTICATED, "missing authorization: Bearer <token>"};
-    }
-    if (!auth_.Matches(std::string_view(it->second.data(), it->second.size()))) {
-      return {grpc::StatusCode::UNAUTHENTICATED, "invalid bearer token"};
-    }
-    consumed->insert({std::string(kHeader), std::string(it->second.data(), it->second.size())});
-    return grpc::Status::OK;
+    methods->Proceed();
   }
 
  private:
-  BearerAuth auth_;
+  const BearerAuth& auth_;
+  grpc::experimental::ServerRpcInfo* const info_;
+};
+
+class TokenInterceptorFactory final : public grpc::experimental::ServerInterceptorFactoryInterface {
+ public:
+  explicit TokenInterceptorFactory(BearerAuth auth) : auth_(std::move(auth)) {}
+  grpc::experimental::Interceptor* CreateServerInterceptor(
+      grpc::experimental::ServerRpcInfo* info) override {
+    if (GuardedByHandlersOrOpen(info->method())) return nullptr;
+    return new TokenInterceptor(auth_, info);
+  }
+
+ private:
+  const BearerAuth auth_;
 };
 
 }  // namespace
@@ -85,9 +102,10 @@ grpc::Status BearerAuth::Check(
   return grpc::Status::OK;
 }
 
-std::shared_ptr<grpc::AuthMetadataProcessor> BearerAuth::MakeProcessor() const {
+std::unique_ptr<grpc::experimental::ServerInterceptorFactoryInterface>
+BearerAuth::MakeInterceptorFactory() const {
   if (!enabled()) return nullptr;
-  return std::make_shared<TokenProcessor>(*this);
+  return std::make_unique<TokenInterceptorFactory>(*this);
 }
 
 }  // namespace aura::server

@@ -1,13 +1,13 @@
 // Optional bearer-token authentication: "authorization: Bearer <token>" metadata, the token
 // read from a file at start (surrounding whitespace trimmed, so `echo token > file` works).
 //
-// Two enforcement points, because gRPC only runs an AuthMetadataProcessor on secure
-// credentials:
-//   * with TLS, MakeProcessor() rejects every call without the token before any handler runs
-//     (all services, including reflection), except the health service, which load balancers
-//     and orchestrators probe without credentials;
-//   * always, the Retargeter handlers call Check() first and answer UNAUTHENTICATED and
-//     nothing else, which is what protects them on a plain-text port.
+// The rule, on plain-text and TLS ports alike: the health service is open (load balancers
+// and orchestrators probe it without credentials); every other call needs the token.
+//   * the Retargeter handlers call Check() first and answer UNAUTHENTICATED and nothing
+//     else (so a refused stream is counted and logged like any other refusal);
+//   * every other service (reflection) is guarded by MakeInterceptorFactory(): a server
+//     interceptor, because gRPC runs an AuthMetadataProcessor on secure ports only, and one
+//     that would also strip the header the handlers read.
 #pragma once
 
 #include <map>
@@ -15,7 +15,7 @@
 #include <string>
 
 #include <grpcpp/grpcpp.h>
-#include <grpcpp/security/auth_metadata_processor.h>
+#include <grpcpp/support/server_interceptor.h>
 
 #include "absl/status/statusor.h"
 
@@ -33,8 +33,10 @@ class BearerAuth {
   bool enabled() const { return !token_.empty(); }
   // OK, or UNAUTHENTICATED saying what is missing (never echoing the presented token).
   grpc::Status Check(const std::multimap<grpc::string_ref, grpc::string_ref>& metadata) const;
-  // For SslServerCredentials::SetAuthMetadataProcessor; null when disabled.
-  std::shared_ptr<grpc::AuthMetadataProcessor> MakeProcessor() const;
+  // For ServerBuilder::experimental().SetInterceptorCreators: refuses calls to services other
+  // than health and aura.v1.Retargeter without the token; null when disabled.
+  std::unique_ptr<grpc::experimental::ServerInterceptorFactoryInterface> MakeInterceptorFactory()
+      const;
 
   // Constant-time comparison of a presented header value with "Bearer <token>".
   bool Matches(std::string_view header_value) const;

@@ -5,6 +5,9 @@
 
 #include <grpcpp/ext/proto_server_reflection_plugin.h>
 #include <grpcpp/health_check_service_interface.h>
+#include <openssl/err.h>
+#include <openssl/pem.h>
+#include <openssl/x509.h>
 #include <spdlog/spdlog.h>
 
 #include "absl/strings/str_cat.h"
@@ -20,18 +23,46 @@ absl::StatusOr<std::string> ReadFile(const std::string& path, absl::string_view 
   return ss.str();
 }
 
+// gRPC only finds out when the port is opened, and says no more than that it failed.
+absl::Status CheckKeyPair(const std::string& cert_pem, const std::string& key_pem,
+                          const ServerOptions& options) {
+  std::unique_ptr<BIO, decltype(&BIO_free)> cert_bio(
+      BIO_new_mem_buf(cert_pem.data(), static_cast<int>(cert_pem.size())), BIO_free);
+  std::unique_ptr<X509, decltype(&X509_free)> cert(
+      PEM_read_bio_X509(cert_bio.get(), nullptr, nullptr, nullptr), X509_free);
+  if (cert == nullptr) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "TLS certificate (--tls-cert) ", options.tls_cert_file, " holds no PEM certificate"));
+  }
+  std::unique_ptr<BIO, decltype(&BIO_free)> key_bio(
+      BIO_new_mem_buf(key_pem.data(), static_cast<int>(key_pem.size())), BIO_free);
+  std::unique_ptr<EVP_PKEY, decltype(&EVP_PKEY_free)> key(
+      PEM_read_bio_PrivateKey(key_bio.get(), nullptr, nullptr, nullptr), EVP_PKEY_free);
+  if (key == nullptr) {
+    return absl::InvalidArgumentError(absl::StrCat("TLS key (--tls-key) ", options.tls_key_file,
+                                                   " holds no unencrypted PEM private key"));
+  }
+  const bool match = X509_check_private_key(cert.get(), key.get()) == 1;
+  ERR_clear_error();  // leave no failure behind for gRPC's own use of OpenSSL
+  if (!match) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("TLS certificate and key do not match (--tls-cert ", options.tls_cert_file,
+                     ", --tls-key ", options.tls_key_file, ")"));
+  }
+  return absl::OkStatus();
+}
+
 absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> MakeCredentials(
-    const ServerOptions& options, const BearerAuth& auth) {
+    const ServerOptions& options) {
   if (options.tls_cert_file.empty()) return grpc::InsecureServerCredentials();
   absl::StatusOr<std::string> cert = ReadFile(options.tls_cert_file, "--tls-cert");
   if (!cert.ok()) return cert.status();
   absl::StatusOr<std::string> key = ReadFile(options.tls_key_file, "--tls-key");
   if (!key.ok()) return key.status();
+  if (absl::Status s = CheckKeyPair(*cert, *key, options); !s.ok()) return s;
   grpc::SslServerCredentialsOptions ssl;
   ssl.pem_key_cert_pairs.push_back({*key, *cert});
-  std::shared_ptr<grpc::ServerCredentials> creds = grpc::SslServerCredentials(ssl);
-  if (auth.enabled()) creds->SetAuthMetadataProcessor(auth.MakeProcessor());
-  return creds;
+  return grpc::SslServerCredentials(ssl);
 }
 
 }  // namespace
@@ -83,8 +114,7 @@ absl::StatusOr<std::unique_ptr<AuraServer>> AuraServer::Start(
   if (absl::Status s = options.Validate(); !s.ok()) return s;
   absl::StatusOr<BearerAuth> auth = BearerAuth::FromTokenFile(options.auth_token_file);
   if (!auth.ok()) return auth.status();
-  absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> creds =
-      MakeCredentials(options, *auth);
+  absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> creds = MakeCredentials(options);
   if (!creds.ok()) return creds.status();
 
   std::unique_ptr<AuraServer> s(
@@ -95,6 +125,11 @@ absl::StatusOr<std::unique_ptr<AuraServer>> AuraServer::Start(
   builder.AddListeningPort(options.listen, *creds, &s->port_);
   builder.SetMaxReceiveMessageSize(options.max_message_bytes);
   builder.RegisterService(&s->service_);
+  if (auto guard = s->auth_.MakeInterceptorFactory()) {
+    std::vector<std::unique_ptr<grpc::experimental::ServerInterceptorFactoryInterface>> guards;
+    guards.push_back(std::move(guard));
+    builder.experimental().SetInterceptorCreators(std::move(guards));
+  }
   s->server_ = builder.BuildAndStart();
   if (s->server_ == nullptr || s->port_ == 0) {
     return absl::UnavailableError(absl::StrCat("cannot listen on ", options.listen,

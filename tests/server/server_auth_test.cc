@@ -11,15 +11,6 @@
 namespace aura::server::testing {
 namespace {
 
-std::string WriteTokenFile(const std::string& contents) {
-  const std::string path =
-      (std::filesystem::temp_directory_path() /
-       ("aura_token_" + std::to_string(::getpid()) + "_" + std::to_string(std::rand())))
-          .string();
-  std::ofstream(path) << contents;
-  return path;
-}
-
 class ServerAuth : public ::testing::Test {
  protected:
   ServerAuth() : token_file_(WriteTokenFile("s3cret-token\n")) {
@@ -58,6 +49,24 @@ TEST_F(ServerAuth, MissingTokenIsUnauthenticated) {
   EXPECT_EQ(server_->counters().opened, 0);
 }
 
+TEST(ServerAuthLog, RejectedStreamIsLoggedWithItsCode) {
+  LogCapture log;
+  {
+    const std::string token_file = WriteTokenFile("s3cret-token\n");
+    ServerOptions options = TestOptions();
+    options.auth_token_file = token_file;
+    TestServer server(options);
+    auto ctx = Context(std::chrono::seconds(10), "wrong");
+    auto stream = server.Stub()->Retarget(ctx.get());
+    stream->WritesDone();
+    EXPECT_EQ(stream->Finish().error_code(), grpc::StatusCode::UNAUTHENTICATED);
+    std::filesystem::remove(token_file);
+  }
+  const std::string text = log.text();
+  EXPECT_NE(text.find("rejected: UNAUTHENTICATED: invalid bearer token"), std::string::npos)
+      << text;
+}
+
 TEST_F(ServerAuth, WrongTokenIsUnauthenticated) {
   int responses = -1;
   grpc::Status s = StreamWith("s3cret-tokex", &responses);
@@ -81,6 +90,20 @@ TEST_F(ServerAuth, RightTokenIsServed) {
                                    &list)
                   .ok());
   EXPECT_EQ(list.characters_size(), 2);
+}
+
+// Health stays open for probes; reflection is behind the token like every Retargeter call.
+TEST_F(ServerAuth, ReflectionNeedsTheTokenHealthDoesNot) {
+  std::string answer;
+  grpc::Status s = ListServicesByReflection(server_->Channel(), "", &answer);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::UNAUTHENTICATED) << s.error_message();
+  EXPECT_EQ(answer.find("aura.v1.Retargeter"), std::string::npos);
+  s = ListServicesByReflection(server_->Channel(), "wrong", &answer);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::UNAUTHENTICATED) << s.error_message();
+  s = ListServicesByReflection(server_->Channel(), "s3cret-token", &answer);
+  EXPECT_TRUE(s.ok()) << s.error_message();
+  EXPECT_NE(answer.find("aura.v1.Retargeter"), std::string::npos);
+  EXPECT_TRUE(HealthCheck(server_->Channel()).ok());
 }
 
 TEST(BearerAuth, TokenFileRules) {
