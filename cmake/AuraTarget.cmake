@@ -28,7 +28,7 @@ function(aura_library name)
 endfunction()
 
 function(aura_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror -Wno-error=maybe-uninitialized)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror $<$<CXX_COMPILER_ID:GNU>:-Wno-error=maybe-uninitialized>)
 endfunction()
 
 # aura_executable(NAME SOURCES ... DEPS ...): a program in build/bin.
