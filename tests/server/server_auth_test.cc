@@ -21,16 +21,7 @@ class ServerAuth : public ::testing::Test {
   ~ServerAuth() override { std::filesystem::remove(token_file_); }
 
   grpc::Status StreamWith(const std::string& token, int* responses) {
-    auto stub = server_->Stub();
-    auto ctx = Context(std::chrono::seconds(10), token);
-    auto stream = stub->Retarget(ctx.get());
-    stream->Write(SessionRequest());
-    stream->Write(FrameRequest(0));
-    stream->WritesDone();
-    v1::RetargetResponse r;
-    *responses = 0;
-    while (stream->Read(&r)) ++*responses;
-    return stream->Finish();
+    return OneFrameStream(*server_->Stub(), token, responses);
   }
 
   std::string token_file_;

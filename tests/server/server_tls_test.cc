@@ -87,15 +87,8 @@ class ServerTlsWithToken : public ServerTls {
     out.push_back(stub->GetCharacter(Context(std::chrono::seconds(10), token).get(), get, &bob));
     v1::ServerStats stats;
     out.push_back(stub->GetStats(Context(std::chrono::seconds(10), token).get(), {}, &stats));
-    auto ctx = Context(std::chrono::seconds(10), token);
-    auto stream = stub->Retarget(ctx.get());
-    stream->Write(SessionRequest());
-    stream->Write(FrameRequest(0));
-    stream->WritesDone();
-    v1::RetargetResponse r;
     int responses = 0;
-    while (stream->Read(&r)) ++responses;
-    out.push_back(stream->Finish());
+    out.push_back(OneFrameStream(*stub, token, &responses));
     if (out.back().ok() && responses != 1) {
       out.back() = {grpc::StatusCode::INTERNAL, std::to_string(responses) + " responses"};
     }

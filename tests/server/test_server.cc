@@ -93,6 +93,18 @@ std::unique_ptr<grpc::ClientContext> Context(std::chrono::milliseconds deadline,
   return ctx;
 }
 
+grpc::Status OneFrameStream(v1::Retargeter::Stub& stub, const std::string& token, int* responses) {
+  auto ctx = Context(std::chrono::seconds(10), token);
+  auto stream = stub.Retarget(ctx.get());
+  stream->Write(SessionRequest());
+  stream->Write(FrameRequest(0));
+  stream->WritesDone();
+  v1::RetargetResponse r;
+  *responses = 0;
+  while (stream->Read(&r)) ++*responses;
+  return stream->Finish();
+}
+
 grpc::Status ListServicesByReflection(const std::shared_ptr<grpc::Channel>& channel,
                                       const std::string& token, std::string* answer) {
   answer->clear();

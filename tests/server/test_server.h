@@ -53,6 +53,11 @@ std::unique_ptr<grpc::ClientContext> Context(
     std::chrono::milliseconds deadline = std::chrono::seconds(20),
     const std::string& token = "");
 
+// A stream of the session and frame 0 with `token`, half-closed: its status, and how many
+// answers came in `responses`.
+grpc::Status OneFrameStream(aura::v1::Retargeter::Stub& stub, const std::string& token,
+                            int* responses);
+
 // Server reflection v1alpha, ServerReflectionRequest{list_services: ""} (field 7), called
 // generically (Debian ships no reflection stubs): the status, and the answer's bytes in
 // `answer` (empty unless OK).
