@@ -5,8 +5,8 @@ find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 aura_library(aura_server
   SOURCES retarget_engine.cc character_registry.cc character_registry_loading.cc builtin_cast.cc
           frame_validation.cc session_validation.cc pending_frames.cc server_stats.cc
-          worker_pool.cc stream_registry.cc auth.cc proto_convert.cc retarget_reactor.cc
-          retargeter_service.cc server_lifecycle.cc aura_retarget_engine.cc
+          worker_pool.cc stream_registry.cc auth.cc proto_convert.cc request_parser.cc
+          retarget_reactor.cc retargeter_service.cc server_lifecycle.cc aura_retarget_engine.cc
   DEPS aura_service_proto aura_retarget aura_percentile aura_character aura_body aura_asset aura_skeleton
        ${AURA_GRPCPP_REFLECTION} PkgConfig::GRPCPP TBB::tbb spdlog::spdlog absl::status
        absl::statusor absl::strings absl::str_format OpenSSL::Crypto)

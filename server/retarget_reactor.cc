@@ -135,12 +135,12 @@ void RetargetReactor::EndLocked(grpc::Status status, bool stop_work) {
 
 void RetargetReactor::HandleRequestLocked() {
   const uint64_t index = requests_++;
-  if (absl::Status s = CheckRequestOrder(session_received_, index, request_); !s.ok()) {
+  if (absl::Status s = CheckRequestOrder(session_received_, index, *request_); !s.ok()) {
     EndLocked(ToGrpc(s), /*stop_work=*/true);
     return;
   }
-  if (request_.has_session()) {
-    if (absl::Status s = DecodeSession(request_.session(), *env_.registry, &config_, &policy_);
+  if (request_->has_session()) {
+    if (absl::Status s = DecodeSession(request_->session(), *env_.registry, &config_, &policy_);
         !s.ok()) {
       EndLocked(ToGrpc(s), true);
       return;
@@ -153,7 +153,7 @@ void RetargetReactor::HandleRequestLocked() {
                                         : absl::StrCat("QUEUE of ", policy_.queue_capacity));
     return;
   }
-  if (absl::Status s = DecodeFrame(request_.frame(), &config_, &decoded_); !s.ok()) {
+  if (absl::Status s = DecodeFrame(request_->frame(), &config_, &decoded_); !s.ok()) {
     EndLocked(ToGrpc(s), true);
     return;
   }
@@ -175,8 +175,8 @@ void RetargetReactor::OnReadDone(bool ok) {
         EndLocked({grpc::StatusCode::CANCELLED, "cancelled (client cancel or deadline)"}, true);
       }
     } else if (!status_) {
-      if (grpc::SerializationTraits<v1::RetargetRequest>::Deserialize(&request_bytes_, &request_)
-              .ok()) {
+      request_ = parser_.Parse(&request_bytes_);
+      if (request_ != nullptr) {
         HandleRequestLocked();
       } else {
         // Like a half-close, but the stream then ends with this error.

@@ -36,6 +36,7 @@
 #include "server/auth.h"
 #include "server/character_registry.h"
 #include "server/pending_frames.h"
+#include "server/request_parser.h"
 #include "server/retarget_engine.h"
 #include "server/server_stats.h"
 #include "server/stream_registry.h"
@@ -101,8 +102,9 @@ class RetargetReactor final : public grpc::ServerBidiReactor<grpc::ByteBuffer, g
   std::string peer_;
 
   std::mutex mu_;
-  grpc::ByteBuffer request_bytes_;     // target of the one read in flight
-  aura::v1::RetargetRequest request_;  // request_bytes_ parsed
+  grpc::ByteBuffer request_bytes_;  // target of the one read in flight
+  RequestParser parser_;
+  const aura::v1::RetargetRequest* request_ = nullptr;  // request_bytes_ parsed, in parser_
   uint64_t requests_ = 0;
   bool reading_ = false;
   bool read_done_ = false;  // no more requests: half-close, unparseable request, call ended

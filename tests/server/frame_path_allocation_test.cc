@@ -1,15 +1,14 @@
 // The server's per-frame path allocates nothing in the steady state, on a capture-rig stream
 // (Kinect v2 joint positions) of an authored hug onto the built cast: the stages a frame goes
 // through in the Retarget reactor, in its order, with the production engine
-// (AuraEngineFactory): parse the request from its wire bytes into the recycled message (as
-// gRPC does), DecodeFrame, PendingFrames Push and Pop, the engine's Process (the joint
+// (AuraEngineFactory): parse the request from its wire bytes with the reactor's
+// RequestParser, DecodeFrame, PendingFrames Push and Pop, the engine's Process (the joint
 // position fit of both actors, then the RetargetSession), PoseToProto into a recycled
 // response and its serialisation. Every heap allocation of the process is counted
 // (tests/common/heap_counter.h).
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -21,6 +20,7 @@
 #include "server/frame_validation.h"
 #include "server/pending_frames.h"
 #include "server/proto_convert.h"
+#include "server/request_parser.h"
 #include "server/session_validation.h"
 #include "tests/common/heap_counter.h"
 #include "tests/retarget/cast_fixture.h"
@@ -77,7 +77,7 @@ std::vector<std::string> HugRequests() {
 // the whole frame; tests/common/heap_counter.h).
 struct StageAllocations {
   long parse = 0, decode = 0, pending = 0, engine = 0, response = 0, tbb = 0;
-  long total() const { return decode + pending + engine + response; }  // parse: see below
+  long total() const { return parse + decode + pending + engine + response; }
 };
 
 // Heap allocations of each frame after the warm-up.
@@ -101,7 +101,7 @@ std::vector<StageAllocations> AllocationsPerFrame(int guard_rounds) {
 
   // The reactor's per-stream state, recycled across frames.
   PendingFrames pending(StreamPolicy{});
-  v1::RetargetRequest request;
+  RequestParser parser;
   SourceFrame decoded, current;
   FrameResult result;
   v1::RetargetResponse response;
@@ -122,9 +122,11 @@ std::vector<StageAllocations> AllocationsPerFrame(int guard_rounds) {
       *out = now - mark;
       mark = now;
     };
-    EXPECT_TRUE(request.ParseFromString(requests[f]));
+    const v1::RetargetRequest* request = parser.Parse(requests[f]);
+    EXPECT_NE(request, nullptr);
+    if (request == nullptr) return {};
     stage(&n.parse);
-    const absl::Status s = DecodeFrame(request.frame(), &config, &decoded);
+    const absl::Status s = DecodeFrame(request->frame(), &config, &decoded);
     EXPECT_TRUE(s.ok()) << s;
     stage(&n.decode);
     pending.Push(decoded);
@@ -148,25 +150,20 @@ std::vector<StageAllocations> AllocationsPerFrame(int guard_rounds) {
   return per_frame;
 }
 
-// Parsing is not asserted: RetargetRequest holds the frame in a oneof, whose Clear() (the
-// first step of every parse, in gRPC's deserialiser as here) deletes the SourceFrame and all
-// its sub-messages, which the parse then allocates again (about 60 objects for a Kinect v2
-// frame). Only an arena or a frame field outside the oneof avoids that; the figure is printed.
 void ExpectNoAllocation(const std::vector<StageAllocations>& per_frame) {
   ASSERT_FALSE(per_frame.empty());
   const auto worst = std::max_element(
       per_frame.begin(), per_frame.end(),
       [](const StageAllocations& a, const StageAllocations& b) { return a.total() < b.total(); });
-  long tbb = 0, parse = 0;
-  for (const StageAllocations& n : per_frame) tbb += n.tbb, parse = std::max(parse, n.parse);
+  long tbb = 0;
+  for (const StageAllocations& n : per_frame) tbb += n.tbb;
   EXPECT_EQ(worst->total(), 0) << "frame " << kWarmUpFrames + (worst - per_frame.begin()) << " of "
-                               << kWarmUpFrames + per_frame.size() << " allocated: decode "
-                               << worst->decode << ", pending " << worst->pending << ", engine "
-                               << worst->engine << ", response " << worst->response;
+                               << kWarmUpFrames + per_frame.size() << " allocated: parse "
+                               << worst->parse << ", decode " << worst->decode << ", pending "
+                               << worst->pending << ", engine " << worst->engine << ", response "
+                               << worst->response;
   EXPECT_TRUE(testing_heap::TbbPoolSettled(tbb, static_cast<long>(per_frame.size())))
       << tbb << " TBB allocations in " << per_frame.size() << " frames";
-  std::printf("[server frame] parsing the request: up to %ld allocations per frame (oneof)\n",
-              parse);
 }
 
 TEST(ServerFrameAllocation, CaptureRigHugFramesAllocateNothing) {
