@@ -4,7 +4,8 @@
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 aura_library(aura_server
   SOURCES retarget_engine.cc character_registry.cc character_registry_loading.cc builtin_cast.cc
-          frame_validation.cc session_validation.cc pending_frames.cc server_stats.cc
+          frame_validation.cc session_validation.cc skeleton_plausibility.cc pending_frames.cc
+          server_stats.cc
           worker_pool.cc stream_registry.cc auth.cc proto_convert.cc request_parser.cc
           retarget_reactor.cc retargeter_service.cc server_lifecycle.cc aura_retarget_engine.cc
   DEPS aura_service_proto aura_retarget aura_percentile aura_character aura_body aura_asset aura_skeleton
@@ -25,6 +26,7 @@ if(AURA_FUZZ)
     # instrumentation, and it links neither the asset codec nor the engine areas.
     aura_executable(frame_validation_fuzzer
       SOURCES fuzz/frame_validation_fuzzer.cc frame_validation.cc session_validation.cc
+              skeleton_plausibility.cc ${AURA_SOURCE_ROOT}/core/motion/capture_layouts.cc
               pending_frames.cc retarget_engine.cc character_registry.cc
               ${AURA_SOURCE_ROOT}/core/retarget/session_options.cc
       DEPS aura_service_proto aura_skeleton absl::status absl::statusor absl::strings

@@ -4,6 +4,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "server/frame_validation.h"
+#include "server/skeleton_plausibility.h"
 
 namespace aura::server {
 namespace {
@@ -62,7 +63,7 @@ absl::Status DecodeDescription(const v1::SourceSkeletonDescription& in, std::str
     }
     out->layout = JointLayout::kCanonical52;
     out->bone_lengths = l;
-    return absl::OkStatus();
+    return CheckSkeletonPlausible(*out, "session." + field);
   }
   if (!FromProto(in.layout(), &out->layout)) {
     return SessionError(field + ".layout", "rest_joint_positions need a layout");
@@ -83,7 +84,7 @@ absl::Status DecodeDescription(const v1::SourceSkeletonDescription& in, std::str
     }
     out->rest_positions.emplace_back(p.x(), p.y(), p.z());
   }
-  return absl::OkStatus();
+  return CheckSkeletonPlausible(*out, "session." + field);
 }
 
 absl::Status DecodeSource(const v1::SourceActor& in, std::string field,

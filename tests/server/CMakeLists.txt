@@ -4,7 +4,7 @@ aura_test(aura_server_test
   SOURCES test_server.cc frame_validation_test.cc session_validation_test.cc
           pending_frames_test.cc server_protocol_test.cc server_limits_test.cc
           server_auth_test.cc server_tls_test.cc server_lifecycle_test.cc
-          server_stats_test.cc request_parser_test.cc
+          server_stats_test.cc request_parser_test.cc skeleton_plausibility_test.cc
   DEPS aura_server aura_client)
 
 # The per-frame path of the production engine allocates nothing: its own binary, because the

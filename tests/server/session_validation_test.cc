@@ -116,7 +116,8 @@ TEST(SessionValidation, SkeletonDescriptions) {
   ASSERT_TRUE(c.sources[0].skeleton && c.sources[0].skeleton->bone_lengths);
 
   d->clear_bone_lengths_m();
-  for (int i = 0; i < 32; ++i) d->add_rest_joint_positions()->set_y(0.05 * i);
+  *d->mutable_rest_joint_positions() =
+      testing::HumanSkeleton(v1::AZURE_KINECT_32, 1.7).rest_joint_positions();
   Expect(s, absl::StatusCode::kInvalidArgument, "skeleton.layout: rest_joint_positions need");
   d->set_layout(v1::AZURE_KINECT_32);
   ASSERT_TRUE(Decode(s, &c).ok());

@@ -10,6 +10,9 @@
 #include <grpcpp/generic/generic_stub.h>
 #include <spdlog/sinks/ostream_sink.h>
 
+#include "core/body/proportions.h"
+#include "core/motion/capture_layouts.h"
+
 namespace aura::server::testing {
 
 std::shared_ptr<const CharacterRegistry> FakeRegistry() {
@@ -83,6 +86,37 @@ v1::RetargetRequest FrameRequest(uint64_t frame_number) {
   v1::RetargetRequest r;
   *r.mutable_frame() = ValidFrame(frame_number);
   return r;
+}
+
+v1::SourceSkeletonDescription HumanSkeleton(v1::JointLayout layout, double height_m,
+                                            double leg_length, double arm_length) {
+  constexpr double kShapeHeightM = 1.78;  // within BodyShape's range; then scaled
+  BodyShape shape;
+  shape.height_m = kShapeHeightM;
+  shape.arm_length = arm_length;
+  shape.leg_length = leg_length;
+  const Skeleton body = SkeletonForShape(shape);
+  const Eigen::MatrixXd rest = body.rest_positions * (height_m / kShapeHeightM);
+  v1::SourceSkeletonDescription d;
+  if (layout == v1::JOINT_LAYOUT_UNSPECIFIED) {
+    for (int j = 0; j < kNumJoints; ++j) {
+      d.add_bone_lengths_m(j == 0 ? 0 : (rest.row(j) - rest.row(kJointParents[j])).norm());
+    }
+    return d;
+  }
+  d.set_layout(layout);
+  std::vector<int> canonical(kNumJoints);
+  for (int j = 0; j < kNumJoints; ++j) canonical[j] = j;
+  if (layout == v1::KINECT_V2_25) canonical = KinectV2Layout().canonical;
+  if (layout == v1::AZURE_KINECT_32) canonical = AzureKinectLayout().canonical;
+  for (int c : canonical) {
+    v1::Vec3* p = d.add_rest_joint_positions();
+    const int j = c >= 0 ? c : kHead;
+    p->set_x(rest(j, 0));
+    p->set_y(rest(j, 1));
+    p->set_z(rest(j, 2));
+  }
+  return d;
 }
 
 std::unique_ptr<grpc::ClientContext> Context(std::chrono::milliseconds deadline,

@@ -48,6 +48,13 @@ aura::v1::RetargetRequest SessionRequest(const std::string& target_a = "alice",
 aura::v1::RetargetRequest FrameRequest(uint64_t frame_number);
 aura::v1::SourceFrame ValidFrame(uint64_t frame_number);
 
+// A human's skeleton description: the built-in bodies' proportions (core/body/proportions.h,
+// legs scaled by `leg_length`, arms by `arm_length`) scaled to `height_m`, as bone_lengths_m
+// when `layout` is JOINT_LAYOUT_UNSPECIFIED, else as that layout's rest_joint_positions (a
+// capture layout's face points at the head).
+aura::v1::SourceSkeletonDescription HumanSkeleton(aura::v1::JointLayout layout, double height_m,
+                                                  double leg_length = 1, double arm_length = 1);
+
 // A client context with a deadline (tests never hang) and an optional bearer token.
 std::unique_ptr<grpc::ClientContext> Context(
     std::chrono::milliseconds deadline = std::chrono::seconds(20),
