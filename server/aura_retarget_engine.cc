@@ -60,30 +60,35 @@ namespace {
 
 const PositionLayout* LayoutOf(JointLayout layout) {
   switch (layout) {
-    case JointLayout::kKinectV2_25: return &KinectV2Layout();
-    case JointLayout::kAzureKinect32: return &AzureKinectLayout();
-    case JointLayout::kCanonical52: return nullptr;
+    case JointLayout::kKinectV2_25:
+      return &KinectV2Layout();
+    case JointLayout::kAzureKinect32:
+      return &AzureKinectLayout();
+    case JointLayout::kCanonical52:
+      return nullptr;
   }
   return nullptr;
 }
 
 // The rest skeleton a SourceSkeletonSpec describes, on the canonical joints.
-absl::StatusOr<Skeleton> SkeletonOf(const SourceSkeletonSpec& spec, const Skeleton& template_skeleton,
-                                    int person) {
+absl::StatusOr<Skeleton> SkeletonOf(const SourceSkeletonSpec& spec,
+                                    const Skeleton& template_skeleton, int person) {
   const std::string field = absl::StrCat("sources[", person, "].skeleton");
   if (spec.bone_lengths) return WithBoneLengths(template_skeleton, *spec.bone_lengths);
   if (spec.layout == JointLayout::kCanonical52) {
     if (spec.rest_positions.size() != static_cast<size_t>(kNumJoints)) {
-      return absl::InvalidArgumentError(absl::StrCat(field, ".rest_positions: ",
-                                                     spec.rest_positions.size(), " joints, expected 52"));
+      return absl::InvalidArgumentError(absl::StrCat(
+          field, ".rest_positions: ", spec.rest_positions.size(), " joints, expected 52"));
     }
     Skeleton s;
-    for (int j = 0; j < kNumJoints; ++j) s.rest_positions.row(j) = spec.rest_positions[j].transpose();
+    for (int j = 0; j < kNumJoints; ++j)
+      s.rest_positions.row(j) = spec.rest_positions[j].transpose();
     return s;
   }
   const PositionLayout& layout = *LayoutOf(spec.layout);
   JointPositionFrame frame(static_cast<Eigen::Index>(spec.rest_positions.size()), 3);
-  for (size_t i = 0; i < spec.rest_positions.size(); ++i) frame.row(i) = spec.rest_positions[i].transpose();
+  for (size_t i = 0; i < spec.rest_positions.size(); ++i)
+    frame.row(i) = spec.rest_positions[i].transpose();
   std::array<JointPositionFrame, 1> frames = {frame};
   absl::StatusOr<Skeleton> s = EstimateSkeletonFromPositions(layout, template_skeleton, frames, 1);
   if (!s.ok()) return absl::InvalidArgumentError(absl::StrCat(field, ": ", s.status().message()));
@@ -102,7 +107,8 @@ class AuraEngine : public RetargetSessionEngine {
       CharacterModelPtr source = spec.character;
       if (!source) {
         if (!spec.skeleton) {
-          return absl::InvalidArgumentError(absl::StrCat("sources[", i, "]: no character or skeleton"));
+          return absl::InvalidArgumentError(
+              absl::StrCat("sources[", i, "]: no character or skeleton"));
         }
         absl::StatusOr<Skeleton> skeleton =
             SkeletonOf(*spec.skeleton, config.targets[i]->body.skeleton, i);

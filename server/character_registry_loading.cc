@@ -18,8 +18,8 @@ absl::StatusOr<std::shared_ptr<const CharacterRegistry>> CharacterRegistry::Load
   absl::StatusOr<AssetDirectory> assets = LoadAssetDirectory(dir);
   if (!assets.ok() && assets.status().code() == absl::StatusCode::kNotFound) {
     if (!build_if_empty) {
-      return absl::FailedPreconditionError(absl::StrCat(
-          "asset directory ", dir, " is empty; run aura-build cast --out ", dir));
+      return absl::FailedPreconditionError(
+          absl::StrCat("asset directory ", dir, " is empty; run aura-build cast --out ", dir));
     }
     spdlog::info("assets: no {} file in {}; building the built-in cast there first",
                  kAssetExtension, dir);
@@ -37,8 +37,7 @@ absl::StatusOr<std::shared_ptr<const CharacterRegistry>> CharacterRegistry::Load
   auto registry = FromModels(std::move(models));
   if (registry.ok()) {
     spdlog::info("assets: {} characters loaded from {} in {:.2f} s", (*registry)->size(), dir,
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-                     .count());
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   return registry;
 }

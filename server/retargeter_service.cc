@@ -16,9 +16,9 @@ grpc::ServerUnaryReactor* Answer(grpc::CallbackServerContext* context, grpc::Sta
 
 }  // namespace
 
-grpc::ServerUnaryReactor* RetargeterService::ListCharacters(
-    grpc::CallbackServerContext* context, const v1::ListCharactersRequest*,
-    v1::ListCharactersResponse* response) {
+grpc::ServerUnaryReactor* RetargeterService::ListCharacters(grpc::CallbackServerContext* context,
+                                                            const v1::ListCharactersRequest*,
+                                                            v1::ListCharactersResponse* response) {
   if (grpc::Status s = env_.auth->Check(context->client_metadata()); !s.ok()) {
     return Answer(context, s);
   }

@@ -105,8 +105,8 @@ AuraServer::AuraServer(const ServerOptions& options,
       auth_(std::move(auth)),
       streams_(options.max_streams),
       pool_(options.threads),
-      service_(StreamEnv{std::move(registry), std::move(engine_factory), &pool_, &stats_,
-                         &streams_, &auth_}) {}
+      service_(StreamEnv{std::move(registry), std::move(engine_factory), &pool_, &stats_, &streams_,
+                         &auth_}) {}
 
 absl::StatusOr<std::unique_ptr<AuraServer>> AuraServer::Start(
     const ServerOptions& options, std::shared_ptr<const CharacterRegistry> registry,
@@ -132,8 +132,8 @@ absl::StatusOr<std::unique_ptr<AuraServer>> AuraServer::Start(
   }
   s->server_ = builder.BuildAndStart();
   if (s->server_ == nullptr || s->port_ == 0) {
-    return absl::UnavailableError(absl::StrCat("cannot listen on ", options.listen,
-                                               " (address in use or not resolvable?)"));
+    return absl::UnavailableError(
+        absl::StrCat("cannot listen on ", options.listen, " (address in use or not resolvable?)"));
   }
   s->server_->GetHealthCheckService()->SetServingStatus(true);
   s->housekeeper_ = std::thread([p = s.get()] { p->Housekeep(); });
@@ -164,11 +164,11 @@ void AuraServer::Housekeep() {
     if (options_.stats_interval_s > 0 && now >= next_stats) {
       next_stats = now + std::chrono::duration_cast<Clock::duration>(period);
       const StatsSnapshot st = stats_.Snapshot();
-      spdlog::info("stats: {} streams open ({} total, {} rejected), {:.1f} frames/s, solve p50 "
-                   "{:.0f} us p99 {:.0f} us, {} frames processed, {} dropped",
-                   st.active_streams, st.streams_total, st.streams_rejected,
-                   st.frames_per_second, st.solve_p50_us, st.solve_p99_us,
-                   st.frames_processed, st.frames_dropped);
+      spdlog::info(
+          "stats: {} streams open ({} total, {} rejected), {:.1f} frames/s, solve p50 "
+          "{:.0f} us p99 {:.0f} us, {} frames processed, {} dropped",
+          st.active_streams, st.streams_total, st.streams_rejected, st.frames_per_second,
+          st.solve_p50_us, st.solve_p99_us, st.frames_processed, st.frames_dropped);
     }
     lock.lock();
   }

@@ -30,12 +30,12 @@ struct ServerOptions {
   int threads = 0;                         // solver threads; 0: one per hardware thread
   int max_streams = 32;                    // concurrent Retarget streams; more: RESOURCE_EXHAUSTED
   int max_message_bytes = 4 << 20;         // largest request accepted, bytes
-  double idle_timeout_s = 60;              // a stream waiting this long for its client ends; 0: never
-  double shutdown_grace_s = 5;             // open streams get this long to end after Shutdown()
-  double stats_interval_s = 10;            // period of the stats log line; 0: no line
-  std::string tls_cert_file;               // PEM; with tls_key_file enables TLS
+  double idle_timeout_s = 60;    // a stream waiting this long for its client ends; 0: never
+  double shutdown_grace_s = 5;   // open streams get this long to end after Shutdown()
+  double stats_interval_s = 10;  // period of the stats log line; 0: no line
+  std::string tls_cert_file;     // PEM; with tls_key_file enables TLS
   std::string tls_key_file;
-  std::string auth_token_file;             // enables bearer-token auth (auth.h)
+  std::string auth_token_file;  // enables bearer-token auth (auth.h)
 
   // OK if usable, else INVALID_ARGUMENT naming the field (and its flag) to fix.
   absl::Status Validate() const;

@@ -22,7 +22,7 @@ struct StatsSnapshot {
   // divided by that window, or by the uptime while the server is younger; when the last
   // kWindow frames all fall in the window, over their span. The log interval plays no part.
   double frames_per_second = 0;
-  double solve_p50_us = 0;       // over the last kWindow solves (core/metrics/percentile.h)
+  double solve_p50_us = 0;  // over the last kWindow solves (core/metrics/percentile.h)
   double solve_p99_us = 0;
   double uptime_s = 0;
 };
