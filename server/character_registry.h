@@ -1,5 +1,5 @@
 // The characters a server serves: loaded once at start, immutable afterwards, shared
-// read-only by every stream (shared_ptr<const CharacterModel>, STYLE.md model/workspace).
+// read-only by every stream (shared_ptr<const CharacterModel>: one immutable model per character, a workspace per stream).
 #pragma once
 
 #include <map>

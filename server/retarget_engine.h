@@ -5,7 +5,7 @@
 // server calls Open once with a validated SessionConfig, then Process once per frame, from
 // one worker thread at a time (never concurrently on one object, but not always the same
 // thread). Engines share the immutable CharacterModels (shared_ptr<const>) and keep every
-// per-stream buffer in themselves (the model/workspace split of STYLE.md).
+// per-stream buffer in themselves (model shared, workspace per stream).
 //
 // Everything here is plain C++: no Protobuf, no gRPC, so the engine links without them.
 // (SessionOptions, core/retarget/session_options.h, is a plain struct.)
@@ -96,7 +96,7 @@ struct FrameResult {
   FrameDiagnostics diagnostics;
 };
 
-// Hot-path outcome: no strings, no exceptions (STYLE.md, errors by layer).
+// Hot-path outcome: a small enum, no strings, no exceptions (statuses are for the edges).
 enum class FrameOutcome {
   kOk,         // *out holds the answer
   kCancelled,  // the stop token fired; *out is unspecified and is not sent

@@ -133,14 +133,14 @@ void RetargetReactor::EndLocked(grpc::Status status, bool stop_work) {
   }
 }
 
-void RetargetReactor::HandleRequestLocked() {
+void RetargetReactor::HandleRequestLocked(const v1::RetargetRequest& request) {
   const uint64_t index = requests_++;
-  if (absl::Status s = CheckRequestOrder(session_received_, index, *request_); !s.ok()) {
+  if (absl::Status s = CheckRequestOrder(session_received_, index, request); !s.ok()) {
     EndLocked(ToGrpc(s), /*stop_work=*/true);
     return;
   }
-  if (request_->has_session()) {
-    if (absl::Status s = DecodeSession(request_->session(), *env_.registry, &config_, &policy_);
+  if (request.has_session()) {
+    if (absl::Status s = DecodeSession(request.session(), *env_.registry, &config_, &policy_);
         !s.ok()) {
       EndLocked(ToGrpc(s), true);
       return;
@@ -153,7 +153,7 @@ void RetargetReactor::HandleRequestLocked() {
                                         : absl::StrCat("QUEUE of ", policy_.queue_capacity));
     return;
   }
-  if (absl::Status s = DecodeFrame(request_->frame(), &config_, &decoded_); !s.ok()) {
+  if (absl::Status s = DecodeFrame(request.frame(), &config_, &decoded_); !s.ok()) {
     EndLocked(ToGrpc(s), true);
     return;
   }
@@ -175,9 +175,8 @@ void RetargetReactor::OnReadDone(bool ok) {
         EndLocked({grpc::StatusCode::CANCELLED, "cancelled (client cancel or deadline)"}, true);
       }
     } else if (!status_) {
-      request_ = parser_.Parse(&request_bytes_);
-      if (request_ != nullptr) {
-        HandleRequestLocked();
+      if (const v1::RetargetRequest* request = parser_.Parse(&request_bytes_)) {
+        HandleRequestLocked(*request);
       } else {
         // Like a half-close, but the stream then ends with this error.
         read_done_ = true;

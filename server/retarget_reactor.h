@@ -1,4 +1,4 @@
-// One Retarget stream: a gRPC callback bidi reactor (STYLE.md, streaming service).
+// One Retarget stream: a gRPC callback bidi reactor (one read and one write in flight).
 //
 // The method is registered raw (bytes in, bytes out) and the reactor parses each request
 // itself: with typed messages gRPC reports a request that does not parse exactly like the
@@ -86,7 +86,7 @@ class RetargetReactor final : public grpc::ServerBidiReactor<grpc::ByteBuffer, g
   ~RetargetReactor() override = default;
   Actions NextActionsLocked();
   void Run(const Actions& actions);
-  void HandleRequestLocked();
+  void HandleRequestLocked(const aura::v1::RetargetRequest& request);
   // Records the terminal status (first one wins); stop_work also cancels the engine and
   // forgets waiting frames.
   void EndLocked(grpc::Status status, bool stop_work);
@@ -103,8 +103,7 @@ class RetargetReactor final : public grpc::ServerBidiReactor<grpc::ByteBuffer, g
 
   std::mutex mu_;
   grpc::ByteBuffer request_bytes_;  // target of the one read in flight
-  RequestParser parser_;
-  const aura::v1::RetargetRequest* request_ = nullptr;  // request_bytes_ parsed, in parser_
+  RequestParser parser_;  // parses request_bytes_; the message lives until the next read
   uint64_t requests_ = 0;
   bool reading_ = false;
   bool read_done_ = false;  // no more requests: half-close, unparseable request, call ended

@@ -39,8 +39,10 @@ StatsSnapshot ServerStats::Snapshot() const {
     int recent = 0;
     for (int i = 0; i < solve_count_; ++i) recent += done_at_[i] >= window_start ? 1 : 0;
     double span_s = std::min(std::chrono::duration<double>(rate_window_).count(), s.uptime_s);
-    if (recent == kWindow) {  // the ring holds less than the window: use its own span
+    if (recent == kWindow) {  // the ring holds less than the window: use its own span,
+      // from the oldest frame's end, which the frames after it (kWindow - 1) fill
       span_s = std::chrono::duration<double>(now - done_at_[solve_next_]).count();
+      --recent;
     }
     if (span_s > 0) s.frames_per_second = recent / span_s;
   }

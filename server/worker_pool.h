@@ -1,5 +1,5 @@
 // The oneTBB pool that runs every stream's per-frame work, so that gRPC reactions only hand
-// frames over and return (STYLE.md). Tasks are enqueued (fire and forget: a reaction never
+// frames over and return, never solve. Tasks are enqueued (fire and forget: a reaction never
 // waits for a slot) into an arena with no slot reserved for a master thread, so all
 // `threads` workers serve the queue. Wait() blocks until every submitted task has run.
 #pragma once

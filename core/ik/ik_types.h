@@ -105,7 +105,7 @@ struct LmOptions {
   double gradient_tolerance = 1e-10;  // stop when max |J^T r| <= this
   double step_tolerance = 1e-9;       // stop when |delta| <= this (radians / metres)
   // Stop when an accepted step lowers the cost by less than this, relative. 1e-6 ends a
-  // warm-started frame after ~3 iterations (ik_timing_test); lower it for tight solutions.
+  // warm-started frame after ~3 iterations (aura-micro-bench Ik/Frame); lower it for tight solutions.
   double function_tolerance = 1e-6;
   double cost_tolerance = 1e-20;      // stop when the cost is <= this
   double initial_mu = 1e-4;           // damping, relative to the clamped diagonal D

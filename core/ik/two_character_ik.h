@@ -9,9 +9,9 @@
 // this object); the object owns one IkWorkspace, so one TwoCharacterIk per stream/thread.
 // Solve allocates nothing after construction (tests/ik/ik_no_alloc_test.cc proves it).
 //
-// Measured (Release, this machine's shared 2 cores at load ~9, so CPU time of the solving
-// thread; tests/ik/ik_timing_test.cc: synthetic 52-joint characters, 500 random interaction
-// constraints, a 30-frame warm-started sequence, default options):
+// Measured (Release, shared 2 cores at load ~9, so CPU time of the solving thread; synthetic
+// 52-joint characters, 500 random interaction constraints, a 30-frame warm-started sequence,
+// default options; `aura-micro-bench --benchmark_filter=Ik` times the same on the cast):
 //   all joints, 318 unknowns:        ~5.3 ms/frame, 3 LM iterations; per iteration
 //                                    linearisation ~0.8 ms + 318 x 318 Cholesky ~0.9 ms
 //   fingers frozen, 138 unknowns:    ~2.1 ms/frame, 3 iterations; linearisation ~0.55 ms +

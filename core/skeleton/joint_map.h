@@ -69,6 +69,7 @@ std::string_view StripJointNamespace(std::string_view name);
 class JointNameMatcher {
  public:
   explicit JointNameMatcher(const std::vector<std::string>& names);
+  JointNameMatcher(std::vector<std::string>&&) = delete;  // it would keep views into a temporary
   // Index into `names` of the joint `map_name` names, -1 if none.
   int Find(std::string_view map_name) const;
 

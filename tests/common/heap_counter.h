@@ -1,5 +1,5 @@
 // Counts the process's heap allocations, so a test can prove that a steady-state path
-// allocates nothing (STYLE.md; Ceres's TinySolver test does the same). It works in every
+// allocates nothing (as Ceres's TinySolver test does for its solver). It works in every
 // build type: nothing here depends on assert.
 //
 // Compiling heap_counter.cc into a test binary replaces, for the whole binary:

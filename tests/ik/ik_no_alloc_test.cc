@@ -1,4 +1,4 @@
-// Solve allocates nothing in the steady state (STYLE.md, as Ceres TinySolver's test), counted
+// Solve allocates nothing in the steady state (as Ceres TinySolver's test proves), counted
 // by the heap counter of tests/common around a second Solve: every heap allocation of the
 // process (operator new always; the malloc family, where Eigen's allocations end, except under
 // AddressSanitizer), in every build type. Eigen is configured alike in every target (no

@@ -96,18 +96,29 @@ void AddSessionOptions(CLI::App& app, aura::SessionOptions& session, Flags& flag
       ->check(CLI::Range(1e-3, 1e6));
   app.add_option("--smoothness", session.weights.smoothness,
                  "weight of the optional temporal smoothness energy (0 = off)")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--lambda-s", session.weights.interaction, "weight of Es (eq. 9)");
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e6));
+  app.add_option("--lambda-s", session.weights.interaction, "weight of Es (eq. 9)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e6));
   flags.falloff = aura::InteractionFalloffName(session.interaction_falloff);
   app.add_option("--interaction-falloff", flags.falloff,
                  "how the weight of an interaction point falls off with its depth S in the "
                  "partner's aura (eq. 10): contact = (1 - S)^4, paper = 1 - S^2")
       ->capture_default_str()
       ->check(CLI::IsMember({"contact", "paper"}));
-  app.add_option("--lambda-d", session.weights.direction, "weight of Ed (eq. 11)");
-  app.add_option("--lambda-b", session.weights.root, "weight of Eb (eq. 12)");
-  app.add_option("--lambda-g", session.weights.contact, "weight of Eg (eq. 13)");
-  app.add_option("--lambda-theta", session.weights.joint_angle, "weight of Etheta (eq. 14)");
+  app.add_option("--lambda-d", session.weights.direction, "weight of Ed (eq. 11)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e6));
+  app.add_option("--lambda-b", session.weights.root, "weight of Eb (eq. 12)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e6));
+  app.add_option("--lambda-g", session.weights.contact, "weight of Eg (eq. 13)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e6));
+  app.add_option("--lambda-theta", session.weights.joint_angle, "weight of Etheta (eq. 14)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e6));
   flags.query_spacing =
       app.add_option("--query-spacing", session.query_spacing.body_m,
                      "spacing in metres of the source skin vertices located in the partner's "
