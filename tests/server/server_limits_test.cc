@@ -12,6 +12,17 @@ namespace {
 using namespace std::chrono_literals;
 using Stream = grpc::ClientReaderWriter<v1::RetargetRequest, v1::RetargetResponse>;
 
+// Opens a stream and waits for the answer to its first frame, so that it really holds one of
+// the server's stream slots.
+std::unique_ptr<Stream> OpenAnsweredStream(v1::Retargeter::Stub* stub, grpc::ClientContext* ctx) {
+  std::unique_ptr<Stream> stream = stub->Retarget(ctx);
+  EXPECT_TRUE(stream->Write(SessionRequest()));
+  EXPECT_TRUE(stream->Write(FrameRequest(0)));
+  v1::RetargetResponse r;
+  EXPECT_TRUE(stream->Read(&r));
+  return stream;
+}
+
 TEST(ServerLimits, LatestOnlyDropsAndCountsWhenTheClientIsFaster) {
   TestServer server(TestOptions(), 20ms);  // the double takes 20 ms a frame
   auto stub = server.Stub();
@@ -73,11 +84,8 @@ TEST(ServerLimits, StreamsBeyondTheMaximumAreResourceExhausted) {
   std::vector<std::unique_ptr<Stream>> open;
   for (int i = 0; i < 2; ++i) {
     contexts.push_back(Context());
-    open.push_back(stub->Retarget(contexts.back().get()));
-    ASSERT_TRUE(open.back()->Write(SessionRequest()));
-    ASSERT_TRUE(open.back()->Write(FrameRequest(0)));
-    v1::RetargetResponse r;
-    ASSERT_TRUE(open.back()->Read(&r));  // the stream is really open
+    open.push_back(OpenAnsweredStream(stub.get(), contexts.back().get()));
+    if (::testing::Test::HasFailure()) return;
   }
   auto ctx = Context();
   auto third = stub->Retarget(ctx.get());
@@ -114,11 +122,9 @@ TEST(ServerLimits, RejectedStreamIsLoggedWithReasonCodeAndPeer) {
     TestServer server(options);
     auto stub = server.Stub();
     auto ctx = Context();
-    auto open = stub->Retarget(ctx.get());
-    ASSERT_TRUE(open->Write(SessionRequest()));
-    ASSERT_TRUE(open->Write(FrameRequest(0)));
+    auto open = OpenAnsweredStream(stub.get(), ctx.get());
+    ASSERT_FALSE(::testing::Test::HasFailure());
     v1::RetargetResponse r;
-    ASSERT_TRUE(open->Read(&r));  // the stream is really open
     auto ctx2 = Context();
     auto refused = stub->Retarget(ctx2.get());
     refused->Write(SessionRequest());

@@ -94,31 +94,23 @@ void AddSessionOptions(CLI::App& app, aura::SessionOptions& session, Flags& flag
                  "weight of the penetration guard's constraints, times the frame's mean Es weight")
       ->capture_default_str()
       ->check(CLI::Range(1e-3, 1e6));
-  app.add_option("--smoothness", session.weights.smoothness,
-                 "weight of the optional temporal smoothness energy (0 = off)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e6));
-  app.add_option("--lambda-s", session.weights.interaction, "weight of Es (eq. 9)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e6));
+  // An energy weight of eq. (8): SessionOptions::Validate's range, stated on the flag.
+  const auto add_weight = [&app](const char* flag, double& weight, const char* help) {
+    app.add_option(flag, weight, help)->capture_default_str()->check(CLI::Range(0.0, 1e6));
+  };
+  add_weight("--smoothness", session.weights.smoothness,
+             "weight of the optional temporal smoothness energy (0 = off)");
+  add_weight("--lambda-s", session.weights.interaction, "weight of Es (eq. 9)");
   flags.falloff = aura::InteractionFalloffName(session.interaction_falloff);
   app.add_option("--interaction-falloff", flags.falloff,
                  "how the weight of an interaction point falls off with its depth S in the "
                  "partner's aura (eq. 10): contact = (1 - S)^4, paper = 1 - S^2")
       ->capture_default_str()
       ->check(CLI::IsMember({"contact", "paper"}));
-  app.add_option("--lambda-d", session.weights.direction, "weight of Ed (eq. 11)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e6));
-  app.add_option("--lambda-b", session.weights.root, "weight of Eb (eq. 12)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e6));
-  app.add_option("--lambda-g", session.weights.contact, "weight of Eg (eq. 13)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e6));
-  app.add_option("--lambda-theta", session.weights.joint_angle, "weight of Etheta (eq. 14)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e6));
+  add_weight("--lambda-d", session.weights.direction, "weight of Ed (eq. 11)");
+  add_weight("--lambda-b", session.weights.root, "weight of Eb (eq. 12)");
+  add_weight("--lambda-g", session.weights.contact, "weight of Eg (eq. 13)");
+  add_weight("--lambda-theta", session.weights.joint_angle, "weight of Etheta (eq. 14)");
   flags.query_spacing =
       app.add_option("--query-spacing", session.query_spacing.body_m,
                      "spacing in metres of the source skin vertices located in the partner's "
